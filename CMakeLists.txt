@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled as well as C++: Debian's VTK config (used by the rendering layer)
+# needs MPI::MPI_C.
+project(ReconSim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(RECONSIM_BUILD_GUI "Build the Qt host and tool plugins" ON)
+option(RECONSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(RECONSIM_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(RECONSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+add_compile_options(-Wall -Wextra)
+if(RECONSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Shipped resources are copied beside the binaries (build/share/reconsim), where
+# the programs look for them relative to their own location.
+set(RECONSIM_SHARE_DIR ${CMAKE_BINARY_DIR}/share/reconsim)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(resources)
+add_subdirectory(app)
+
+if(RECONSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RECONSIM_BUILD_BENCHMARKS AND NOT RECONSIM_SANITIZE)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,16 @@
+find_package(CLI11 REQUIRED)
+
+# The command-line front end; works without a display.
+add_library(reconsim_cli STATIC
+  cli/ResourcePaths.cpp
+  cli/InfoCommand.cpp
+  cli/CheckCommand.cpp
+  cli/ConvertCommand.cpp
+  cli/ModelJson.cpp)
+target_include_directories(reconsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(reconsim_cli PUBLIC reconsim_io nlohmann_json::nlohmann_json CLI11::CLI11)
+
+add_executable(reconsim main.cpp)
+target_link_libraries(reconsim PRIVATE reconsim_cli)
+add_dependencies(reconsim reconsim_resources)
+install(TARGETS reconsim RUNTIME DESTINATION bin)

@@ -1,0 +1,16 @@
+// The subcommands of `reconsim`. Each registers its options on the CLI11 app and
+// returns the exit status it ran with through `status`.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace reconsim {
+
+void add_info_command(CLI::App& app, int& status);
+void add_check_command(CLI::App& app, int& status);
+void add_convert_command(CLI::App& app, int& status);
+
+// Prints an error the way compilers do; used by every command.
+void print_error(const std::exception& error);
+
+}  // namespace reconsim

@@ -1,0 +1,19 @@
+// reconsim: the command-line entry point (usable without a display).
+#include <iostream>
+
+#include "cli/Commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"ReconSim: design musculoskeletal surgery on SIMM models", "reconsim"};
+  app.require_subcommand(1);
+  int status = 0;
+  reconsim::add_info_command(app, status);
+  reconsim::add_check_command(app, status);
+  reconsim::add_convert_command(app, status);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error);
+  }
+  return status;
+}

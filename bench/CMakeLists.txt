@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+
+add_executable(bench_io bench_io.cpp)
+target_link_libraries(bench_io PRIVATE reconsim_io benchmark::benchmark)
+target_compile_definitions(bench_io PRIVATE
+  RECONSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

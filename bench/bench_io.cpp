@@ -1,0 +1,69 @@
+// bench_io: reading SIMM files.
+//   BM_ReadDefaultModel   the shipped 1990 model, joint and muscle file (target < 5 ms)
+//   BM_ReadLargeMuscleFile a generated muscle file of about 20 MB   (target >= 20 MB/s)
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "io/JointFileReader.h"
+#include "io/ModelReader.h"
+#include "io/MuscleFileReader.h"
+
+namespace {
+
+const std::string kModel = std::string(RECONSIM_SOURCE_DIR) + "/resources/models/lower_limb_1990";
+
+void BM_ReadDefaultModel(benchmark::State& state) {
+  for (auto _ : state) {
+    reconsim::LoadedModel loaded = reconsim::load_model(kModel);
+    benchmark::DoNotOptimize(loaded.model.muscles.data());
+  }
+}
+BENCHMARK(BM_ReadDefaultModel)->Unit(benchmark::kMillisecond);
+
+// Many copies of the shipped muscles under new names: realistic token mix.
+std::string make_large_muscle_file(std::size_t target_bytes) {
+  std::ifstream in(kModel + "/lower_limb_1990.msl");
+  std::stringstream whole;
+  whole << in.rdbuf();
+  const std::string text = whole.str();
+  const std::size_t first_muscle = text.find("beginmuscle GMED1");
+  const std::string header = text.substr(0, first_muscle);
+  const std::string body = text.substr(first_muscle);
+  std::string out = header;
+  for (int copy = 0; out.size() < target_bytes; ++copy) {
+    std::string renamed = body;
+    const std::string suffix = "_" + std::to_string(copy);
+    for (std::size_t at = 0; (at = renamed.find("beginmuscle ", at)) != std::string::npos;) {
+      at += 12;
+      const std::size_t end = renamed.find_first_of(" \t\n", at);
+      renamed.insert(end, suffix);
+    }
+    out += renamed;
+  }
+  return out;
+}
+
+void BM_ReadLargeMuscleFile(benchmark::State& state) {
+  const reconsim::JointFileResult joints =
+      reconsim::read_joint_file(kModel + "/lower_limb_1990.jnt");
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "reconsim_bench_large.msl").string();
+  const std::string text = make_large_muscle_file(20u << 20);
+  std::ofstream(path, std::ios::binary) << text;
+  for (auto _ : state) {
+    reconsim::Model model = joints.model;
+    reconsim::read_muscle_file(path, joints.dialect, model);
+    benchmark::DoNotOptimize(model.muscles.data());
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) *
+                          static_cast<int64_t>(text.size()));
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_ReadLargeMuscleFile)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+
+BENCHMARK_MAIN();

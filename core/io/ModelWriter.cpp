@@ -1,0 +1,225 @@
+#include "io/ModelWriter.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+
+#include "io/JointFileReader.h"
+#include "io/NumberFormat.h"
+#include "model/Units.h"
+
+namespace reconsim {
+
+namespace {
+
+const char* function_block(FunctionKind kind) {
+  switch (kind) {
+    case FunctionKind::NaturalCubicSpline: return "naturalcubicspline";
+    case FunctionKind::Linear: return "linearfunction";
+    case FunctionKind::Step: return "stepfunction";
+  }
+  return "naturalcubicspline";
+}
+
+const char* step_name(JointStep step) {
+  switch (step) {
+    case JointStep::Translation: return "t";
+    case JointStep::Rotation1: return "r1";
+    case JointStep::Rotation2: return "r2";
+    case JointStep::Rotation3: return "r3";
+  }
+  return "t";
+}
+
+std::string vector_text(const Eigen::Vector3d& v) {
+  return format_number(v.x()) + " " + format_number(v.y()) + " " + format_number(v.z());
+}
+
+void write_points(std::ostream& out, const ScalarFunction& f, double x_scale, double y_scale) {
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    out << "(" << format_scaled(f.x()[i], x_scale) << ", " << format_scaled(f.y()[i], y_scale)
+        << ")\n";
+  }
+}
+
+double coordinate_scale(const Coordinate& c) {
+  return c.kind == CoordinateKind::Rotational ? radians_to_degrees(1.0) : 1.0;
+}
+
+void write_dof(std::ostream& out, const Model& model, int dof, const Dof& value) {
+  out << dof_name(dof);
+  for (const DofTerm& term : value.terms) {
+    if (term.kind == DofTerm::Kind::Constant) {
+      out << " constant "
+          << format_scaled(term.constant, Joint::is_rotation(dof) ? radians_to_degrees(1.0) : 1.0);
+    } else {
+      out << " function " << model.functions[term.function].name << "("
+          << model.coordinates[term.coordinate].name << ")";
+    }
+  }
+  out << "\n";
+}
+
+}  // namespace
+
+void write_joint_file(const Model& model, std::ostream& out, const std::string& muscle_file_name) {
+  out << "/* SIMM joint file (later dialect: degrees for every rotation), written by ReconSim."
+         " */\n\n";
+  if (!model.name.empty()) out << "name " << model.name << "\n";
+  out << "length_units " << model.length_units << "\n";
+  out << "force_units " << model.force_units << "\n";
+  if (!model.bone_path.empty()) out << "bone_path " << model.bone_path << "\n";
+  if (!muscle_file_name.empty()) out << "muscle_file " << muscle_file_name << "\n";
+
+  for (const Segment& segment : model.segments) {
+    out << "\nbeginsegment " << segment.name << "\n";
+    for (const std::string& bone : segment.bone_files) out << "bone " << bone << "\n";
+    out << "endsegment\n";
+  }
+  for (const Coordinate& c : model.coordinates) {
+    const double s = coordinate_scale(c);
+    out << "\nbegingencoord " << c.name << "\n";
+    out << "range " << format_scaled(c.range_min, s) << " " << format_scaled(c.range_max, s)
+        << "\n";
+    out << "default_value " << format_scaled(c.default_value, s) << "\n";
+    out << "clamped " << (c.clamped ? "yes" : "no") << "\n";
+    if (c.locked) out << "locked yes\n";
+    if (!c.keys.empty()) {
+      out << "keys";
+      for (const std::string& key : c.keys) out << " " << key;
+      out << "\n";
+    }
+    out << "endgencoord\n";
+  }
+  for (const Joint& joint : model.joints) {
+    out << "\nbeginjoint " << joint.name << "\n";
+    out << "segments " << model.segments[joint.parent].name << " "
+        << model.segments[joint.child].name << "\n";
+    out << "order";
+    for (JointStep step : joint.order) out << " " << step_name(step);
+    out << "\n";
+    for (int a = 0; a < 3; ++a) out << "axis" << a + 1 << " " << vector_text(joint.axes[a]) << "\n";
+    for (int dof = 0; dof < kDofCount; ++dof) write_dof(out, model, dof, joint.dofs[dof]);
+    out << "endjoint\n";
+  }
+  const std::vector<FunctionUnits> units = later_dialect_function_units(model);
+  for (std::size_t f = 0; f < model.functions.size(); ++f) {
+    const KinematicFunction& function = model.functions[f];
+    const char* block = function_block(function.curve.kind());
+    out << "\nbegin" << block << " " << function.name << "\n";
+    write_points(out, function.curve, units[f].x_scale, units[f].y_scale);
+    out << "end" << block << "\n";
+  }
+}
+
+namespace {
+
+const char* curve_block(MuscleCurve c) {
+  switch (c) {
+    case MuscleCurve::TendonForceLength: return "tendonforcelengthcurve";
+    case MuscleCurve::ActiveForceLength: return "activeforcelengthcurve";
+    case MuscleCurve::PassiveForceLength: return "passiveforcelengthcurve";
+    case MuscleCurve::ForceVelocity: return "forcevelocitycurve";
+  }
+  return "";
+}
+
+void write_muscle(std::ostream& out, const Model& model, const Muscle& muscle) {
+  out << "\nbeginmuscle " << muscle.name << "\n";
+  if (!muscle.points.empty()) {
+    out << "beginpoints\n";
+    for (const PathPoint& point : muscle.points) {
+      out << vector_text(point.position) << " segment " << model.segments[point.segment].name;
+      for (const CoordinateRange& range : point.ranges) {
+        const Coordinate& c = model.coordinates[range.coordinate];
+        const double s = coordinate_scale(c);
+        out << " range " << c.name << " (" << format_scaled(range.min, s) << ", "
+            << format_scaled(range.max, s) << ")";
+      }
+      out << "\n";
+    }
+    out << "endpoints\n";
+  }
+  if (!muscle.groups.empty() || muscle.name != "defaultmuscle") {
+    out << "begingroups";
+    for (const std::string& group : muscle.groups) out << " " << group;
+    out << " endgroups\n";
+  }
+  for (int p = 0; p < kMuscleParameterCount; ++p) {
+    const auto parameter = static_cast<MuscleParameter>(p);
+    if (const auto& value = muscle.parameter(parameter)) {
+      const double per_si =
+          parameter == MuscleParameter::PennationAngle ? radians_to_degrees(1.0) : 1.0;
+      out << to_string(parameter) << " " << format_scaled(*value, per_si) << "\n";
+    }
+  }
+  for (const auto& [name, value] : muscle.extra_parameters) {
+    out << name << " " << format_number(value) << "\n";
+  }
+  for (int c = 0; c < kMuscleCurveCount; ++c) {
+    const auto curve = static_cast<MuscleCurve>(c);
+    if (const auto& f = muscle.curve(curve)) {
+      out << "begin" << curve_block(curve) << "\n";
+      write_points(out, *f, 1.0, 1.0);
+      out << "end" << curve_block(curve) << "\n";
+    }
+  }
+  out << "endmuscle\n";
+}
+
+}  // namespace
+
+void write_muscle_file(const Model& model, std::ostream& out) {
+  out << "/* SIMM muscle file (later dialect: degrees for every rotation), written by ReconSim."
+         " */\n";
+  if (model.default_muscle) write_muscle(out, model, *model.default_muscle);
+  for (const Muscle& muscle : model.muscles) write_muscle(out, model, muscle);
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + temporary);
+    out << text;
+    out.flush();
+    if (!out) {
+      std::filesystem::remove(temporary);
+      throw std::runtime_error("cannot write " + temporary + " (disk full?)");
+    }
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) {
+    std::filesystem::remove(temporary);
+    throw std::runtime_error("cannot rename " + temporary + " to " + path + ": " +
+                             error.message());
+  }
+}
+
+SavedFiles save_model(const Model& model, const std::string& directory,
+                      const std::string& base_name, bool overwrite) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  fs::create_directories(directory, error);
+  if (error) throw std::runtime_error("cannot create " + directory + ": " + error.message());
+  SavedFiles files{(fs::path(directory) / (base_name + ".jnt")).string(),
+                   (fs::path(directory) / (base_name + ".msl")).string()};
+  if (!overwrite) {
+    for (const std::string& path : {files.joint_file, files.muscle_file}) {
+      if (fs::exists(path)) {
+        throw std::runtime_error(path + " exists already; not replacing it");
+      }
+    }
+  }
+  std::ostringstream joints, muscles;
+  write_joint_file(model, joints, base_name + ".msl");
+  write_muscle_file(model, muscles);
+  write_file_atomically(files.joint_file, joints.str());
+  write_file_atomically(files.muscle_file, muscles.str());
+  return files;
+}
+
+}  // namespace reconsim

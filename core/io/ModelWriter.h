@@ -1,0 +1,31 @@
+// Writer of SIMM joint and muscle files in the later dialect (degrees). The output
+// reads back into an equal model, keeps inheritance from the default muscle, and
+// is byte-for-byte the same each time the same model is written.
+#pragma once
+
+#include <ostream>
+#include <string>
+
+#include "model/Model.h"
+
+namespace reconsim {
+
+void write_joint_file(const Model& model, std::ostream& out,
+                      const std::string& muscle_file_name = "");
+void write_muscle_file(const Model& model, std::ostream& out);
+
+struct SavedFiles {
+  std::string joint_file;
+  std::string muscle_file;
+};
+
+// Writes DIR/BASE.jnt and DIR/BASE.msl (creating DIR). Each file is written to a
+// temporary name and renamed, so a failed save never destroys an existing file.
+// Refuses (std::runtime_error) to replace existing files unless `overwrite`.
+SavedFiles save_model(const Model& model, const std::string& directory,
+                      const std::string& base_name, bool overwrite = false);
+
+// Writes `text` to `path` through a temporary file and a rename.
+void write_file_atomically(const std::string& path, const std::string& text);
+
+}  // namespace reconsim

@@ -1,0 +1,313 @@
+#include "io/MuscleFileReader.h"
+
+#include <cmath>
+#include <map>
+
+#include "io/NumberFormat.h"
+#include "io/TokenStream.h"
+#include "model/Units.h"
+
+namespace reconsim {
+
+namespace {
+
+struct CurveBlock {
+  const char* begin;
+  const char* end;
+  MuscleCurve curve;
+};
+
+// The inline curve blocks. The 1990 file names the active and passive
+// force-length curves "...forcevelocitycurve" (Appendix A); those spellings mean
+// the force-length curves, as SIMM read them.
+const CurveBlock kCurveBlocks[] = {
+    {"begintendonforcelengthcurve", "endtendonforcelengthcurve", MuscleCurve::TendonForceLength},
+    {"beginactiveforcelengthcurve", "endactiveforcelengthcurve", MuscleCurve::ActiveForceLength},
+    {"begininactiveforcevelocitycurve", "endinactiveforcevelocitycurve",
+     MuscleCurve::ActiveForceLength},
+    {"beginpassiveforcelengthcurve", "endpassiveforcelengthcurve",
+     MuscleCurve::PassiveForceLength},
+    {"beginpassiveforcevelocitycurve", "endpassiveforcevelocitycurve",
+     MuscleCurve::PassiveForceLength},
+    {"beginforcevelocitycurve", "endforcevelocitycurve", MuscleCurve::ForceVelocity},
+};
+
+struct ParameterKeyword {
+  const char* keyword;
+  MuscleParameter parameter;
+};
+
+// `force_max`, `penetration_angle` and `penmatn_angle` are how Appendix A spells
+// max_force and pennation_angle.
+const ParameterKeyword kParameterKeywords[] = {
+    {"max_force", MuscleParameter::MaxForce},
+    {"force_max", MuscleParameter::MaxForce},
+    {"optimal_fiber_length", MuscleParameter::OptimalFiberLength},
+    {"tendon_slack_length", MuscleParameter::TendonSlackLength},
+    {"pennation_angle", MuscleParameter::PennationAngle},
+    {"penetration_angle", MuscleParameter::PennationAngle},
+    {"penmatn_angle", MuscleParameter::PennationAngle},
+    {"activation", MuscleParameter::Activation},
+    {"max_contraction_velocity", MuscleParameter::MaxContractionVelocity},
+};
+
+// Numbers the 1990 default muscle carries that the isometric model does not use.
+const char* const kKeptUnusedParameters[] = {"tendon_stress@max_force", "tendon_elastic_modulus"};
+
+class MuscleFileParser {
+ public:
+  MuscleFileParser(std::vector<Token> tokens, const std::string& file_name, Dialect dialect,
+                   const Model& model)
+      : ts_(std::move(tokens), file_name), dialect_(dialect), model_(model) {}
+
+  // Parses into copies, so that an error leaves the caller's model untouched.
+  void parse(std::optional<Muscle>& default_muscle, std::vector<Muscle>& muscles) {
+    while (!ts_.at_end()) {
+      const Token keyword = ts_.next("a keyword");
+      if (keyword.text == "beginmuscle") {
+        parse_muscle(keyword, default_muscle, muscles);
+      } else if (keyword.text.rfind("end", 0) == 0) {
+        ts_.fail(keyword.where, "'" + keyword.text + "' without a matching begin");
+      } else if (keyword.text.rfind("begin", 0) == 0) {
+        ts_.fail(keyword.where, "unsupported block '" + keyword.text + "' in a muscle file");
+      } else {
+        ts_.fail(keyword.where, "unknown keyword '" + keyword.text + "' in a muscle file");
+      }
+    }
+  }
+
+ private:
+  void parse_muscle(const Token& keyword, std::optional<Muscle>& default_muscle,
+                    std::vector<Muscle>& muscles) {
+    if (!ts_.same_line(keyword)) ts_.fail(keyword.where, "'beginmuscle' needs a muscle name");
+    const Token name = ts_.next("a muscle name");
+    if (name.text.rfind("begin", 0) == 0 || name.text.rfind("end", 0) == 0 || name.text == "(") {
+      ts_.fail(name.where, "'beginmuscle' needs a muscle name, found '" + name.text + "'");
+    }
+    const bool is_default = name.text == "defaultmuscle";
+    if (is_default && (default_muscle || !muscles.empty())) {
+      ts_.fail(name.where, default_muscle ? "a second defaultmuscle"
+                                          : "the defaultmuscle must come before every muscle");
+    }
+    auto [it, inserted] = muscle_names_.emplace(name.text, name.where);
+    if (!inserted) {
+      ts_.fail(name.where, "duplicate muscle '" + name.text + "' (first defined at " +
+                               it->second.to_string() + ")");
+    }
+    Muscle muscle;
+    muscle.name = name.text;
+    std::map<std::string, SourceLocation> seen;  // what this block has set already
+    for (;;) {
+      const Token t = ts_.next("'endmuscle'");
+      if (t.text == "endmuscle") break;
+      if (t.text == "beginpoints") {
+        once(seen, t, "the path");
+        parse_points(muscle);
+      } else if (t.text == "begingroups" || t.text == "beginngroups") {
+        once(seen, t, "the groups");
+        parse_groups(muscle);
+      } else if (const CurveBlock* block = find_curve_block(t.text)) {
+        once(seen, t, to_string(block->curve));
+        muscle.curve(block->curve) = parse_curve(t, *block, muscle.name);
+      } else if (const ParameterKeyword* p = find_parameter(t.text)) {
+        once(seen, t, to_string(p->parameter));
+        muscle.parameter(p->parameter) = parse_parameter(p->parameter, muscle.name);
+      } else if (is_kept_unused(t.text)) {
+        once(seen, t, t.text.c_str());
+        muscle.extra_parameters.emplace_back(t.text, ts_.next_number(t.text.c_str()));
+      } else if (t.text.rfind("begin", 0) == 0 || t.text.rfind("end", 0) == 0) {
+        ts_.fail(t.where, "'" + t.text + "' inside muscle " + muscle.name +
+                              (t.text.rfind("begin", 0) == 0 ? ": unsupported block"
+                                                             : ": 'endmuscle' is missing"));
+      } else {
+        ts_.fail(t.where, "unknown keyword '" + t.text + "' in muscle " + muscle.name);
+      }
+    }
+    if (!is_default && muscle.points.size() < 2) {
+      ts_.fail(name.where, "muscle " + muscle.name + " has " +
+                               std::to_string(muscle.points.size()) +
+                               " path points; at least 2 (origin and insertion) are needed");
+    }
+    if (is_default) {
+      default_muscle = std::move(muscle);
+    } else {
+      muscles.push_back(std::move(muscle));
+    }
+  }
+
+  void once(std::map<std::string, SourceLocation>& seen, const Token& t, const std::string& what) {
+    auto [it, inserted] = seen.emplace(what, t.where);
+    if (!inserted) {
+      ts_.fail(t.where, what + " is given twice in one muscle (first at " +
+                            it->second.to_string() + ")");
+    }
+  }
+
+  static const CurveBlock* find_curve_block(const std::string& t) {
+    for (const CurveBlock& b : kCurveBlocks) {
+      if (t == b.begin) return &b;
+    }
+    return nullptr;
+  }
+  static const ParameterKeyword* find_parameter(const std::string& t) {
+    for (const ParameterKeyword& p : kParameterKeywords) {
+      if (t == p.keyword) return &p;
+    }
+    return nullptr;
+  }
+  static bool is_kept_unused(const std::string& t) {
+    for (const char* k : kKeptUnusedParameters) {
+      if (t == k) return true;
+    }
+    return false;
+  }
+
+  double parse_parameter(MuscleParameter p, const std::string& muscle) {
+    const Token& t = ts_.peek(to_string(p));
+    const double value = ts_.next_number(to_string(p));
+    auto out_of_range = [&](const char* rule) {
+      ts_.fail(t.where, std::string(to_string(p)) + " of " + muscle + " must be " + rule +
+                            "; found " + t.text);
+    };
+    switch (p) {
+      case MuscleParameter::MaxForce:
+        if (value < 0) out_of_range("zero or more");
+        return value;
+      case MuscleParameter::OptimalFiberLength:
+      case MuscleParameter::TendonSlackLength:
+      case MuscleParameter::MaxContractionVelocity:
+        if (!(value > 0)) out_of_range("greater than zero");
+        return value;
+      case MuscleParameter::PennationAngle:  // degrees in both dialects
+        if (value < 0 || value >= 90) out_of_range("at least 0 and below 90 degrees");
+        return degrees_to_radians(value);
+      case MuscleParameter::Activation:
+        if (value < 0 || value > 1) out_of_range("between 0 and 1");
+        return value;
+    }
+    return value;
+  }
+
+  ScalarFunction parse_curve(const Token& keyword, const CurveBlock& block,
+                             const std::string& muscle) {
+    std::vector<double> x, y;
+    std::vector<SourceLocation> where;
+    while (!ts_.accept(block.end)) {
+      const Token& t = ts_.peek((std::string("'") + block.end + "'").c_str());
+      if (t.text != "(") {
+        ts_.fail(t.where, std::string("expected a point '(x, y)' or '") + block.end +
+                              "' in muscle " + muscle + ", found '" + t.text + "'");
+      }
+      where.push_back(t.where);
+      const auto [a, b] = ts_.next_pair("a curve point");
+      x.push_back(a);
+      y.push_back(b);
+    }
+    if (auto problem = ScalarFunction::find_problem(x, y)) {
+      const SourceLocation at =
+          problem->first < where.size() ? where[problem->first] : keyword.where;
+      ts_.fail(at, std::string(to_string(block.curve)) + " curve of " + muscle + ": " +
+                       problem->second);
+    }
+    return ScalarFunction(FunctionKind::NaturalCubicSpline, std::move(x), std::move(y));
+  }
+
+  void parse_groups(Muscle& muscle) {
+    for (;;) {
+      const Token t = ts_.next("'endgroups'");
+      if (t.text == "endgroups") return;
+      if (t.text.rfind("begin", 0) == 0 || t.text == "endmuscle" || t.text == "endpoints" ||
+          t.text == "(" || t.text == ")" || t.text == ",") {
+        ts_.fail(t.where, "'endgroups' is missing in muscle " + muscle.name + " (found '" +
+                              t.text + "')");
+      }
+      muscle.groups.push_back(t.text);
+    }
+  }
+
+  // `x y z segment SEG [range q (lo, hi)]...` or, in the 1990 dialect,
+  // `x y z segment SEG ranges N q (lo, hi) ...`.
+  void parse_points(Muscle& muscle) {
+    while (!ts_.accept("endpoints")) {
+      const Token& first = ts_.peek("'endpoints'");
+      double probe;
+      if (!TokenStream::parse_number(first.text, probe)) {
+        if (ts_.peek("").text.rfind("f", 0) == 0 && first.text.size() > 1 &&
+            std::isdigit(static_cast<unsigned char>(first.text[1]))) {
+          ts_.fail(first.where, "moving path points (a coordinate given as a function) are "
+                                "not supported yet");
+        }
+        ts_.fail(first.where, "expected a path point 'x y z segment NAME' or 'endpoints' in "
+                              "muscle " + muscle.name + ", found '" + first.text + "'");
+      }
+      PathPoint point;
+      for (int i = 0; i < 3; ++i) point.position[i] = ts_.next_number("a point coordinate");
+      ts_.expect("segment");
+      const Token segment = ts_.next("a segment name");
+      point.segment = model_.find_segment(segment.text);
+      if (point.segment < 0) ts_.fail(segment.where, "unknown segment '" + segment.text + "'");
+      for (;;) {
+        if (ts_.accept("range")) {
+          point.ranges.push_back(parse_range());
+        } else if (ts_.next_is("ranges")) {
+          const Token ranges = ts_.next("");
+          const int count = ts_.next_count("the number of ranges", 8);
+          for (int i = 0; i < count; ++i) point.ranges.push_back(parse_range());
+          (void)ranges;
+        } else {
+          break;
+        }
+      }
+      muscle.points.push_back(std::move(point));
+    }
+  }
+
+  CoordinateRange parse_range() {
+    const Token coordinate = ts_.next("a coordinate name");
+    CoordinateRange range;
+    range.coordinate = model_.find_coordinate(coordinate.text);
+    if (range.coordinate < 0) {
+      ts_.fail(coordinate.where, "undefined coordinate '" + coordinate.text + "'");
+    }
+    const Token& open = ts_.peek("a range '(lo, hi)'");
+    auto [lo, hi] = ts_.next_pair("a range '(lo, hi)'");
+    if (lo > hi) std::swap(lo, hi);
+    // 1990: radians. Later dialect: degrees for a rotational coordinate.
+    const bool rotational =
+        model_.coordinates[range.coordinate].kind == CoordinateKind::Rotational;
+    const double per_si = dialect_ == Dialect::Simm && rotational ? radians_to_degrees(1.0) : 1.0;
+    range.min = from_file_units(lo, per_si);
+    range.max = from_file_units(hi, per_si);
+    (void)open;
+    return range;
+  }
+
+  TokenStream ts_;
+  Dialect dialect_;
+  const Model& model_;
+  std::map<std::string, SourceLocation> muscle_names_;
+};
+
+}  // namespace
+
+void parse_muscle_tokens(std::vector<Token> tokens, const std::string& file_name,
+                         Dialect dialect, Model& model) {
+  std::optional<Muscle> default_muscle;
+  std::vector<Muscle> muscles;
+  MuscleFileParser(std::move(tokens), file_name, dialect, model).parse(default_muscle, muscles);
+  model.default_muscle = std::move(default_muscle);
+  model.muscles = std::move(muscles);
+  model.rebuild_groups();
+}
+
+void read_muscle_file(const std::string& path, Dialect dialect, Model& model,
+                      const ReadOptions& options) {
+  PreprocessorOptions pre;
+  pre.include_paths = options.include_paths;
+  Preprocessor preprocessor(pre);
+  std::vector<Token> tokens = preprocessor.tokenize_file(path);
+  if (tokens.empty()) throw ParseError({path, 0, 0}, "the muscle file defines no muscles");
+  parse_muscle_tokens(std::move(tokens), path, dialect, model);
+}
+
+}  // namespace reconsim

@@ -1,0 +1,26 @@
+// Forward kinematics with SIMM's joint semantics (section 3.2.2, ARCHITECTURE.md).
+#pragma once
+
+#include <string>
+
+#include "model/Model.h"
+#include "model/State.h"
+
+namespace reconsim {
+
+// The value of one degree of freedom (SI) at the state's coordinate values.
+double dof_value(const Model& model, const Dof& dof, const State& state);
+
+// The transform of a joint's child frame in its parent's frame, for the state.
+RigidTransform joint_transform(const Model& model, const Joint& joint, const State& state);
+
+// Plans the joint walk from the root segment (the first segment, e.g. the pelvis).
+// Joints may be listed in either direction. Throws std::invalid_argument when a
+// segment cannot be reached or a loop closes.
+void plan_kinematics(const Model& model, State& state);
+
+// Fills state.segment_to_root for state.q (clamping clamped coordinates first).
+// Allocates nothing once the state was prepared for the model.
+void update_kinematics(const Model& model, State& state);
+
+}  // namespace reconsim

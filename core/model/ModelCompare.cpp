@@ -1,0 +1,200 @@
+#include "model/ModelCompare.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace reconsim {
+
+namespace {
+
+class Comparer {
+ public:
+  Comparer(const Model& a, const Model& b, const CompareOptions& options)
+      : a_(a), b_(b), options_(options) {}
+
+  std::vector<std::string> run() {
+    text("name", a_.name, b_.name);
+    count("segments", a_.segments.size(), b_.segments.size());
+    for (std::size_t i = 0; i < std::min(a_.segments.size(), b_.segments.size()); ++i) {
+      const std::string where = "segment " + a_.segments[i].name;
+      text(where + " name", mapped(a_.segments[i].name), b_.segments[i].name);
+      if (options_.compare_bone_files && a_.segments[i].bone_files != b_.segments[i].bone_files) {
+        differ(where + ": bone files differ");
+      }
+    }
+    count("coordinates", a_.coordinates.size(), b_.coordinates.size());
+    for (std::size_t i = 0; i < std::min(a_.coordinates.size(), b_.coordinates.size()); ++i) {
+      coordinate(a_.coordinates[i], b_.coordinates[i]);
+    }
+    count("functions", a_.functions.size(), b_.functions.size());
+    for (std::size_t i = 0; i < std::min(a_.functions.size(), b_.functions.size()); ++i) {
+      const std::string where = "function " + a_.functions[i].name;
+      text(where + " name", a_.functions[i].name, b_.functions[i].name);
+      function(where, a_.functions[i].curve, b_.functions[i].curve);
+    }
+    count("joints", a_.joints.size(), b_.joints.size());
+    for (std::size_t i = 0; i < std::min(a_.joints.size(), b_.joints.size()); ++i) {
+      joint(a_.joints[i], b_.joints[i]);
+    }
+    if (a_.default_muscle.has_value() != b_.default_muscle.has_value()) {
+      differ("only one model has a default muscle");
+    } else if (a_.default_muscle) {
+      muscle(*a_.default_muscle, *b_.default_muscle);
+    }
+    count("muscles", a_.muscles.size(), b_.muscles.size());
+    for (std::size_t i = 0; i < std::min(a_.muscles.size(), b_.muscles.size()); ++i) {
+      muscle(a_.muscles[i], b_.muscles[i]);
+    }
+    count("groups", a_.groups.size(), b_.groups.size());
+    for (std::size_t i = 0; i < std::min(a_.groups.size(), b_.groups.size()); ++i) {
+      text("group name", a_.groups[i].name, b_.groups[i].name);
+      if (a_.groups[i].muscles != b_.groups[i].muscles) {
+        differ("group " + a_.groups[i].name + ": members differ");
+      }
+    }
+    return std::move(differences_);
+  }
+
+ private:
+  std::string mapped(const std::string& name) const {
+    auto it = options_.renamed.find(name);
+    return it == options_.renamed.end() ? name : it->second;
+  }
+
+  void differ(const std::string& message) { differences_.push_back(message); }
+
+  void text(const std::string& what, const std::string& x, const std::string& y) {
+    if (x != y) differ(what + ": '" + x + "' vs '" + y + "'");
+  }
+  void count(const std::string& what, std::size_t x, std::size_t y) {
+    if (x != y) differ("number of " + what + ": " + std::to_string(x) + " vs " + std::to_string(y));
+  }
+  void number(const std::string& what, double x, double y) {
+    const double tolerance =
+        options_.relative_tolerance * std::max(std::abs(x), std::abs(y)) + options_.absolute_tolerance;
+    if (x == y || std::abs(x - y) <= tolerance) return;
+    std::ostringstream message;
+    message.precision(17);
+    message << what << ": " << x << " vs " << y;
+    differ(message.str());
+  }
+  void flag(const std::string& what, bool x, bool y) {
+    if (x != y) differ(what + ": " + (x ? "yes" : "no") + " vs " + (y ? "yes" : "no"));
+  }
+
+  void coordinate(const Coordinate& x, const Coordinate& y) {
+    const std::string where = "coordinate " + x.name;
+    text(where + " name", mapped(x.name), y.name);
+    flag(where + " rotational", x.kind == CoordinateKind::Rotational,
+         y.kind == CoordinateKind::Rotational);
+    number(where + " range_min", x.range_min, y.range_min);
+    number(where + " range_max", x.range_max, y.range_max);
+    number(where + " default_value", x.default_value, y.default_value);
+    flag(where + " clamped", x.clamped, y.clamped);
+    flag(where + " locked", x.locked, y.locked);
+    if (x.keys != y.keys) differ(where + ": keys differ");
+  }
+
+  void function(const std::string& where, const ScalarFunction& x, const ScalarFunction& y) {
+    if (x.kind() != y.kind()) differ(where + ": kinds differ");
+    count(where + " points", x.size(), y.size());
+    for (std::size_t k = 0; k < std::min(x.size(), y.size()); ++k) {
+      number(where + " x[" + std::to_string(k) + "]", x.x()[k], y.x()[k]);
+      number(where + " y[" + std::to_string(k) + "]", x.y()[k], y.y()[k]);
+    }
+  }
+
+  void joint(const Joint& x, const Joint& y) {
+    const std::string where = "joint " + x.name;
+    text(where + " name", x.name, y.name);
+    text(where + " parent", mapped(a_.segments[x.parent].name), b_.segments[y.parent].name);
+    text(where + " child", mapped(a_.segments[x.child].name), b_.segments[y.child].name);
+    if (x.order != y.order) differ(where + ": order differs");
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int c = 0; c < 3; ++c) {
+        number(where + " axis" + std::to_string(axis + 1), x.axes[axis][c], y.axes[axis][c]);
+      }
+    }
+    for (int dof = 0; dof < kDofCount; ++dof) {
+      const std::string d = where + " " + dof_name(dof);
+      const auto& tx = x.dofs[dof].terms;
+      const auto& ty = y.dofs[dof].terms;
+      count(d + " terms", tx.size(), ty.size());
+      for (std::size_t t = 0; t < std::min(tx.size(), ty.size()); ++t) {
+        if (tx[t].kind != ty[t].kind) {
+          differ(d + ": a constant in one model, a function in the other");
+        } else if (tx[t].kind == DofTerm::Kind::Constant) {
+          number(d + " constant", tx[t].constant, ty[t].constant);
+        } else {
+          text(d + " function", a_.functions[tx[t].function].name, b_.functions[ty[t].function].name);
+          text(d + " coordinate", mapped(a_.coordinates[tx[t].coordinate].name),
+               b_.coordinates[ty[t].coordinate].name);
+        }
+      }
+    }
+  }
+
+  void muscle(const Muscle& x, const Muscle& y) {
+    const std::string where = "muscle " + x.name;
+    text(where + " name", x.name, y.name);
+    count(where + " points", x.points.size(), y.points.size());
+    for (std::size_t p = 0; p < std::min(x.points.size(), y.points.size()); ++p) {
+      const PathPoint& px = x.points[p];
+      const PathPoint& py = y.points[p];
+      const std::string pw = where + " point " + std::to_string(p + 1);
+      for (int c = 0; c < 3; ++c) number(pw, px.position[c], py.position[c]);
+      text(pw + " segment", mapped(a_.segments[px.segment].name), b_.segments[py.segment].name);
+      count(pw + " ranges", px.ranges.size(), py.ranges.size());
+      for (std::size_t r = 0; r < std::min(px.ranges.size(), py.ranges.size()); ++r) {
+        text(pw + " range coordinate", mapped(a_.coordinates[px.ranges[r].coordinate].name),
+             b_.coordinates[py.ranges[r].coordinate].name);
+        number(pw + " range min", px.ranges[r].min, py.ranges[r].min);
+        number(pw + " range max", px.ranges[r].max, py.ranges[r].max);
+      }
+    }
+    if (x.groups != y.groups) differ(where + ": groups differ");
+    for (int p = 0; p < kMuscleParameterCount; ++p) {
+      const auto parameter = static_cast<MuscleParameter>(p);
+      const auto& vx = x.parameter(parameter);
+      const auto& vy = y.parameter(parameter);
+      const std::string pw = where + " " + to_string(parameter);
+      if (vx.has_value() != vy.has_value()) {
+        differ(pw + ": set in one model, inherited in the other");
+      } else if (vx) {
+        number(pw, *vx, *vy);
+      }
+    }
+    for (int c = 0; c < kMuscleCurveCount; ++c) {
+      const auto curve = static_cast<MuscleCurve>(c);
+      const auto& cx = x.curve(curve);
+      const auto& cy = y.curve(curve);
+      const std::string cw = where + " " + to_string(curve) + " curve";
+      if (cx.has_value() != cy.has_value()) {
+        differ(cw + ": set in one model, inherited in the other");
+      } else if (cx) {
+        function(cw, *cx, *cy);
+      }
+    }
+    count(where + " extra parameters", x.extra_parameters.size(), y.extra_parameters.size());
+    for (std::size_t e = 0; e < std::min(x.extra_parameters.size(), y.extra_parameters.size());
+         ++e) {
+      text(where + " extra parameter", x.extra_parameters[e].first, y.extra_parameters[e].first);
+      number(where + " " + x.extra_parameters[e].first, x.extra_parameters[e].second,
+             y.extra_parameters[e].second);
+    }
+  }
+
+  const Model& a_;
+  const Model& b_;
+  const CompareOptions& options_;
+  std::vector<std::string> differences_;
+};
+
+}  // namespace
+
+std::vector<std::string> compare_models(const Model& a, const Model& b,
+                                        const CompareOptions& options) {
+  return Comparer(a, b, options).run();
+}
+
+}  // namespace reconsim

@@ -1,0 +1,79 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "model/ScalarFunction.h"
+
+namespace reconsim {
+
+// A path point is active only while a coordinate lies inside [min, max] (SI units).
+struct CoordinateRange {
+  int coordinate = -1;
+  double min = 0.0;
+  double max = 0.0;
+  bool operator==(const CoordinateRange& o) const {
+    return coordinate == o.coordinate && min == o.min && max == o.max;
+  }
+};
+
+// A point of a muscle's path, fixed in a segment's frame (metres). A via point with
+// ranges counts only while every range holds (section 3.2.3, "wrapping points").
+struct PathPoint {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  int segment = -1;
+  std::vector<CoordinateRange> ranges;
+  bool operator==(const PathPoint& o) const {
+    return position == o.position && segment == o.segment && ranges == o.ranges;
+  }
+};
+
+// The scalar parameters of the Hill-type muscle-tendon model (section 3.2.3).
+enum class MuscleParameter {
+  MaxForce,             // peak isometric force F0M, newtons
+  OptimalFiberLength,   // l0M, metres
+  TendonSlackLength,    // lsT, metres
+  PennationAngle,       // alpha at optimal fiber length, radians
+  Activation,           // 0..1
+  MaxContractionVelocity,  // optimal fiber lengths per second
+};
+constexpr int kMuscleParameterCount = 6;
+const char* to_string(MuscleParameter);  // the later dialect's keyword
+
+enum class MuscleCurve {
+  TendonForceLength,   // tendon strain -> force / F0M
+  ActiveForceLength,   // fiber length / l0M -> force / F0M
+  PassiveForceLength,  // fiber length / l0M -> force / F0M
+  ForceVelocity,       // velocity -> force / F0M (unused by the isometric model)
+};
+constexpr int kMuscleCurveCount = 4;
+const char* to_string(MuscleCurve);  // "tendon_force_length" ...
+
+// A muscle-tendon actuator. Parameters and curves it does not set are inherited
+// from the model's default muscle; they stay unset here so that a file written
+// back keeps the inheritance.
+struct Muscle {
+  std::string name;
+  std::vector<PathPoint> points;
+  std::vector<std::string> groups;  // names, in file order
+  std::array<std::optional<double>, kMuscleParameterCount> parameters;
+  std::array<std::optional<ScalarFunction>, kMuscleCurveCount> curves;
+  // Numbers the files carry that the model does not use, kept so that nothing is
+  // lost (the 1990 default muscle's `tendon_stress@max_force`, `tendon_elastic_modulus`).
+  std::vector<std::pair<std::string, double>> extra_parameters;
+
+  const std::optional<double>& parameter(MuscleParameter p) const {
+    return parameters[static_cast<int>(p)];
+  }
+  std::optional<double>& parameter(MuscleParameter p) { return parameters[static_cast<int>(p)]; }
+  const std::optional<ScalarFunction>& curve(MuscleCurve c) const {
+    return curves[static_cast<int>(c)];
+  }
+  std::optional<ScalarFunction>& curve(MuscleCurve c) { return curves[static_cast<int>(c)]; }
+};
+
+}  // namespace reconsim

@@ -1,0 +1,41 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Where tests find their fixtures and the shipped model (both in the source tree),
+# and OpenSim's data beside the checkout (tests using it skip when it is absent).
+set(RECONSIM_TEST_DEFINES
+  RECONSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  RECONSIM_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
+  RECONSIM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+
+function(reconsim_add_test_suite name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  add_executable(test_${name} ${sources})
+  target_link_libraries(test_${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_${name} PRIVATE ${RECONSIM_TEST_DEFINES})
+  target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(test_${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "core")
+endfunction()
+
+reconsim_add_test_suite(model reconsim_model)
+reconsim_add_test_suite(io reconsim_io)
+
+# The command-line program, run as a user runs it.
+if(TARGET reconsim)
+  file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+  add_executable(test_cli ${cli_sources})
+  target_link_libraries(test_cli PRIVATE reconsim_cli GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_cli PRIVATE ${RECONSIM_TEST_DEFINES}
+                             RECONSIM_EXECUTABLE="$<TARGET_FILE:reconsim>")
+  target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_dependencies(test_cli reconsim)
+  gtest_discover_tests(test_cli TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cli")
+endif()
+
+# Benchmarks run once, briefly, so that they keep working; their figures are read
+# from a full run of the bench_* programs, never asserted here.
+if(TARGET bench_io)
+  add_test(NAME bench_io.smoke COMMAND bench_io --benchmark_min_time=0.01)
+  set_tests_properties(bench_io.smoke PROPERTIES LABELS "bench")
+endif()

@@ -1,0 +1,140 @@
+// `reconsim` run as a user runs it: exit codes, stdout and stderr.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "common/TestPaths.h"
+
+namespace reconsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("reconsim_cli_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  CommandResult run(const std::string& arguments) {
+    const fs::path out = dir_ / "stdout.txt";
+    const fs::path err = dir_ / "stderr.txt";
+    const std::string command = std::string("'") + RECONSIM_EXECUTABLE + "' " + arguments +
+                                " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
+    const int raw = std::system(command.c_str());
+    CommandResult result;
+    result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    result.out = slurp(out);
+    result.err = slurp(err);
+    return result;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, InfoJsonOnTheDefaultModelReportsTheWholeModel) {
+  const CommandResult r = run("info --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  EXPECT_EQ(json["segments"].size(), 7u);
+  EXPECT_EQ(json["coordinates"].size(), 7u);
+  EXPECT_EQ(json["joints"].size(), 6u);
+  EXPECT_EQ(json["functions"].size(), 12u);
+  ASSERT_EQ(json["muscles"].size(), 44u);
+  const auto& knee = json["coordinates"][3];
+  EXPECT_EQ(knee["name"], "knee_angle");
+  EXPECT_EQ(knee["unit"], "deg");
+  EXPECT_DOUBLE_EQ(knee["range"][0].template get<double>(), -90.0);
+  EXPECT_DOUBLE_EQ(knee["range"][1].template get<double>(), 0.0);
+  const auto& sol = json["muscles"][33];
+  EXPECT_EQ(sol["name"], "SOL");
+  EXPECT_DOUBLE_EQ(sol["max_force"].template get<double>(), 2839.0);
+  EXPECT_DOUBLE_EQ(sol["optimal_fiber_length"].template get<double>(), 0.03);
+  EXPECT_DOUBLE_EQ(sol["tendon_slack_length"].template get<double>(), 0.268);
+  EXPECT_NEAR(sol["pennation_angle_deg"].template get<double>(), 25.0, 1e-12);
+  EXPECT_EQ(sol["groups"], nlohmann::json::array({"ankle_pf"}));
+}
+
+TEST_F(Cli, InfoPrintsText) {
+  const CommandResult r = run("info");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("Muscles (44)"), std::string::npos);
+  EXPECT_NE(r.out.find("knee_angle"), std::string::npos);
+}
+
+TEST_F(Cli, EveryCommandHasHelp) {
+  for (const char* command : {"", "info ", "check ", "convert "}) {
+    const CommandResult r = run(std::string(command) + "--help");
+    EXPECT_EQ(r.status, 0) << command;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << command << r.out;
+  }
+}
+
+TEST_F(Cli, ErrorsPrintFileLineColumnAndExitNonZero) {
+  const fs::path bad = dir_ / "bad.jnt";
+  std::ofstream(bad) << "beginsegment pelvis\nendsegment\n\nbogus_keyword 1\n";
+  const CommandResult r = run("check '" + bad.string() + "'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find(bad.string() + ":4:1: error: unknown keyword 'bogus_keyword'"),
+            std::string::npos)
+      << r.err;
+}
+
+TEST_F(Cli, CheckAcceptsTheShippedAndTheFixtureFiles) {
+  const CommandResult r = run("check '" + test::shipped_joint_file() + "' '" + test::shipped_muscle_file() +
+                    "' '" + test::fixture_1990_joint_file() + "'");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("44 muscles"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, ConvertWritesTheLaterDialectAndRefusesToOverwrite) {
+  const std::string out = (dir_ / "converted").string();
+  const std::string args = "convert '" + test::fixture_1990_joint_file() + "' '" +
+                           test::fixture_1990_muscle_file() + "' --out '" + out + "'";
+  CommandResult r = run(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string written = out + "/lower_limb_1990.jnt";
+  EXPECT_NE(slurp(written).find("begingencoord q4"), std::string::npos);
+  const CommandResult info = run("info --json '" + written + "'");
+  ASSERT_EQ(info.status, 0) << info.err;
+  EXPECT_EQ(nlohmann::json::parse(info.out)["dialect"], "simm");
+  const std::string before = slurp(written);
+  r = run(args);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("exists already"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(written), before);
+}
+
+TEST_F(Cli, UnknownCommandsAndMissingModelsFail) {
+  EXPECT_NE(run("frobnicate").status, 0);
+  const CommandResult r = run("info '" + (dir_ / "nothing.jnt").string() + "'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("nothing.jnt: error: no such file or folder"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace reconsim
