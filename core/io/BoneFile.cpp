@@ -52,6 +52,12 @@ std::string shown(std::string_view token) {
   return "'" + std::string(token.substr(0, cut)) + "...'";
 }
 
+// Line and column numbers are ints in SourceLocation; a file of over 2^31 lines (or one line that
+// long) saturates rather than overflowing.
+int as_position(std::size_t n) {
+  return n > static_cast<std::size_t>(INT_MAX) ? INT_MAX : static_cast<int>(n);
+}
+
 bool is_blank(char c) {
   return c == ' ' || c == '\t' || c == '\v' || c == '\f';
 }
@@ -69,7 +75,8 @@ class RecordReader {
     return !tokens.empty();
   }
 
-  int line() const { return line_; }  // the last line read; at the end, the file's last line
+  // The last line read; at the end of the text, the last line of the file.
+  int line() const { return as_position(line_); }
   std::uint64_t bytes_left() const { return text_.size() - pos_; }
 
   [[noreturn]] void fail(int line, int column, const std::string& message) const {
@@ -82,32 +89,32 @@ class RecordReader {
  private:
   std::string_view read_line() {
     const std::size_t end = std::min(text_.find_first_of("\r\n", pos_), text_.size());
-    const std::string_view line = text_.substr(pos_, end - pos_);
+    const std::string_view content = text_.substr(pos_, end - pos_);
     const bool crlf = end + 1 < text_.size() && text_[end] == '\r' && text_[end + 1] == '\n';
     pos_ = std::min(end + (crlf ? 2 : 1), text_.size());
     ++line_;
-    return line;
+    return content;
   }
 
-  void tokenize_line(std::string_view line, std::vector<Token>& tokens) const {
+  void tokenize_line(std::string_view content, std::vector<Token>& tokens) const {
     std::size_t i = 0;
-    while (i < line.size()) {
-      if (is_blank(line[i])) {
+    while (i < content.size()) {
+      if (is_blank(content[i])) {
         ++i;
-      } else if (line[i] == '(') {
+      } else if (content[i] == '(') {
         // A remark runs to the next ')' on the same line; one spanning lines is more likely a
         // stray '(' that would silently swallow data.
-        const std::size_t close = line.find(')', i);
+        const std::size_t close = content.find(')', i);
         if (close == std::string_view::npos) {
-          fail(line_, static_cast<int>(i) + 1,
+          fail(line(), as_position(i + 1),
                "remark '(' is not closed on the same line (bone files allow only one-line "
                "remarks in parentheses)");
         }
         i = close + 1;
       } else {
         const std::size_t start = i;
-        while (i < line.size() && !is_blank(line[i]) && line[i] != '(') ++i;
-        tokens.push_back(Token{line.substr(start, i - start), line_, static_cast<int>(start) + 1});
+        while (i < content.size() && !is_blank(content[i]) && content[i] != '(') ++i;
+        tokens.push_back(Token{content.substr(start, i - start), line(), as_position(start + 1)});
       }
     }
   }
@@ -115,14 +122,14 @@ class RecordReader {
   std::string_view text_;
   const std::string& file_;
   std::size_t pos_ = 0;
-  int line_ = 0;
+  std::size_t line_ = 0;
 };
 
 // Bone files are plain text; control characters other than whitespace mean a binary file (SIMM
 // also had a binary bone format) or corruption, which is best reported as such up front.
 void check_is_text(std::string_view text, const std::string& file) {
-  int line = 1;
-  int column = 1;
+  std::size_t line = 1;
+  std::size_t column = 1;
   for (std::size_t i = 0; i < text.size(); ++i) {
     const auto c = static_cast<unsigned char>(text[i]);
     if (c == '\n' || (c == '\r' && (i + 1 == text.size() || text[i + 1] != '\n'))) {
@@ -134,7 +141,7 @@ void check_is_text(std::string_view text, const std::string& file) {
     if ((c < 0x20 && !whitespace) || c == 0x7F) {
       char code[8];
       std::snprintf(code, sizeof(code), "0x%02X", c);
-      throw ParseError(SourceLocation{file, line, column},
+      throw ParseError(SourceLocation{file, as_position(line), as_position(column)},
                        std::string("not a text bone file: it contains binary data (byte ") + code +
                            "); only the ASCII and NORM_ASCII formats can be read");
     }

@@ -268,8 +268,11 @@ class LogicalLines {
     if (!reader_.next(physical_)) return false;
     for (;;) {
       const int line = reader_.line_number();
+      const std::size_t start = out.size();
+      out.text.append(physical_);
+      out.pos.resize(start + physical_.size());
       for (std::size_t i = 0; i < physical_.size(); ++i) {
-        out.push(physical_[i], {line, clamp_to_int(i + 1)});
+        out.pos[start + i] = {line, clamp_to_int(i + 1)};
       }
       check_length(out);
       // Blanks after the backslash are tolerated, as GNU cpp does (with a warning).
@@ -306,8 +309,11 @@ class LogicalLines {
         out.push(' ', in.pos[i]);
         i += 2;  // past "/*", so "/*/" does not close itself
       } else {
-        out.push(text[i], in.pos[i]);
-        ++i;
+        // A run of ordinary characters is copied at once.
+        std::size_t run_end = i + 1;
+        while (run_end < n && text[run_end] != '"' && text[run_end] != '/') ++run_end;
+        out.append(in, i, run_end);
+        i = run_end;
       }
     }
   }
@@ -352,13 +358,18 @@ struct FileContext {
 
 class Run {
  public:
-  Run(const PreprocessorOptions& options, std::map<std::string, std::string>& macros)
+  Run(const PreprocessorOptions& options, std::map<std::string, std::string, std::less<>>& macros)
       : options_(options), macros_(macros) {}
 
   void process_root_file(const std::string& path) {
     push_include(path);
     std::ifstream in;
     open(path, in);
+    // Model files hold a token every few bytes; reserving up front saves the
+    // copies of a growing vector on large files.
+    std::error_code error;
+    const auto size = fs::file_size(path, error);
+    if (!error) tokens_.reserve(std::min<std::uintmax_t>(size / 6, 64u << 20));
     process(in, path);
   }
 
@@ -390,10 +401,15 @@ class Run {
       return;
     }
     if (!file.active()) return;
-    MappedText expanded;
-    std::vector<std::string> expanding;
-    expand_macros(file, line, 0, line.size(), false, expanding, expanded);
-    split_into_tokens(file, evaluate_braces(file, expanded));
+    // Buffers kept across lines: most lines need no allocation at all.
+    expanded_.clear();
+    expanding_.clear();
+    expand_macros(file, line, 0, line.size(), false, expanding_, expanded_);
+    if (expanded_.text.find_first_of("{}") == std::string::npos) {
+      split_into_tokens(file, expanded_);
+    } else {
+      split_into_tokens(file, evaluate_braces(file, expanded_));
+    }
   }
 
   // --- Directives ------------------------------------------------------------------------
@@ -628,6 +644,11 @@ class Run {
                      std::size_t end, bool protect_defined, std::vector<std::string>& expanding,
                      MappedText& out) {
     const std::string& text = in.text;
+    if (macros_.empty() && !protect_defined) {
+      out.append(in, begin, end);
+      check_expanded_length(file, out, begin < end ? in.pos[begin] : Pos{});
+      return;
+    }
     std::size_t i = begin;
     while (i < end) {
       std::size_t next = i + 1;
@@ -637,7 +658,7 @@ class Run {
         next = end_of_pp_number(text, i, end);
       } else if (is_ident_start(text[i])) {
         next = end_of_identifier(text, i, end);
-        const std::string name = text.substr(i, next - i);
+        const std::string_view name(text.data() + i, next - i);
         if (protect_defined && name == "defined") {
           next = end_of_defined_operand(text, next, end);
         } else if (const auto macro = macros_.find(name); macro != macros_.end()) {
@@ -760,13 +781,15 @@ class Run {
   }
 
   const PreprocessorOptions& options_;
-  std::map<std::string, std::string>& macros_;
+  std::map<std::string, std::string, std::less<>>& macros_;
   std::vector<fs::path> include_stack_;  // identities of the files being read, root first
   std::vector<Token> tokens_;
+  MappedText expanded_;
+  std::vector<std::string> expanding_;
 };
 
 void define_predefined(const PreprocessorOptions& options,
-                       std::map<std::string, std::string>& macros) {
+                       std::map<std::string, std::string, std::less<>>& macros) {
   macros.clear();
   for (const auto& [name, body] : options.predefined) {
     const bool valid = !name.empty() && is_ident_start(name[0]) &&

@@ -52,11 +52,11 @@ class Preprocessor {
   std::vector<Token> tokenize_string(const std::string& text, const std::string& file_name);
 
   // The macros defined after processing (name -> replacement text).
-  const std::map<std::string, std::string>& macros() const { return macros_; }
+  const std::map<std::string, std::string, std::less<>>& macros() const { return macros_; }
 
  private:
   PreprocessorOptions options_;
-  std::map<std::string, std::string> macros_;
+  std::map<std::string, std::string, std::less<>> macros_;
 };
 
 }  // namespace reconsim

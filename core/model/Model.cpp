@@ -80,8 +80,9 @@ void Model::rebuild_groups() {
         groups.push_back({group_name, {}});
         g = static_cast<int>(groups.size()) - 1;
       }
+      // Muscles come in order, so a muscle naming a group twice is the last member.
       auto& members = groups[g].muscles;
-      if (std::find(members.begin(), members.end(), m) == members.end()) members.push_back(m);
+      if (members.empty() || members.back() != m) members.push_back(m);
     }
   }
 }
