@@ -20,6 +20,7 @@ endfunction()
 
 reconsim_add_test_suite(model reconsim_model)
 reconsim_add_test_suite(io reconsim_io)
+reconsim_add_test_suite(engine reconsim_io)
 
 # The command-line program, run as a user runs it.
 if(TARGET reconsim)

@@ -27,8 +27,8 @@ namespace {
 
 constexpr std::string_view kNormAsciiLabel = "NORM_ASCII";
 
-// The shortest possible records, used to reject counts the file cannot possibly hold before any
-// memory is reserved for them: "0 0 0\n", "0 0 0 0 0 0\n", "3 0 0 0\n".
+// The shortest possible records, "0 0 0\n", "0 0 0 0 0 0\n" and "3 0 0 0\n": a file cannot hold
+// more records than its size allows, however large its counts.
 constexpr std::uint64_t kMinAsciiVertexBytes = 6;
 constexpr std::uint64_t kMinNormVertexBytes = 12;
 constexpr std::uint64_t kMinPolygonBytes = 8;
@@ -251,23 +251,27 @@ Header read_header(RecordReader& reader, std::vector<Token>& tokens) {
   return header;
 }
 
-// Rejects counts that the rest of the file cannot hold even with the shortest possible records,
-// so that a corrupt count never makes us reserve memory for 10^12 vertices.
-void check_counts_fit(const RecordReader& reader, const Header& header) {
+// Rejects counts that are absurd for the size of the file (more records than bytes left), such as
+// a corrupt 10^12, at the line that declares them. Counts that are merely too large for the data
+// that follows are reported where the data runs out, which points closer to the problem.
+void check_counts_plausible(const RecordReader& reader, const Header& header) {
   const std::uint64_t left = reader.bytes_left();
-  const std::uint64_t per_vertex =
-      header.format == BoneFileFormat::NormAscii ? kMinNormVertexBytes : kMinAsciiVertexBytes;
-  // Compare without overflow: each count is at most `left` before multiplying.
-  const bool fits = header.vertex_count <= left && header.polygon_count <= left &&
-                    header.vertex_count * per_vertex + header.polygon_count * kMinPolygonBytes <=
-                        left + 1;  // the last record may lack its line end
-  if (!fits) {
+  const bool plausible =
+      header.vertex_count <= left && header.polygon_count <= left - header.vertex_count;
+  if (!plausible) {
     reader.fail(header.counts_line, 0,
                 "the header declares " + plural(header.vertex_count, "vertex") + " and " +
-                    plural(header.polygon_count, "polygon") + ", but the rest of the file (" +
+                    plural(header.polygon_count, "polygon") + ", more than the rest of the file (" +
                     plural(left, "byte") +
-                    ") cannot hold that many: the file is truncated or the counts are wrong");
+                    ") could hold: the counts are wrong or the file is truncated");
   }
+}
+
+// How many records to reserve room for: the count, but never more than the rest of the text could
+// hold with the shortest possible records, so memory stays proportional to the file's size.
+std::size_t reservable(std::uint64_t count, const RecordReader& reader,
+                       std::uint64_t min_record_bytes) {
+  return static_cast<std::size_t>(std::min(count, reader.bytes_left() / min_record_bytes + 1));
 }
 
 void read_bounding_box(RecordReader& reader, std::vector<Token>& tokens, const Header& header) {
@@ -284,13 +288,25 @@ void read_bounding_box(RecordReader& reader, std::vector<Token>& tokens, const H
   for (const Token& token : tokens) parse_number(reader, token, "bounding box");
 }
 
+// "n i1 ... in": a vertex count that matches the number of indices after it. Used to explain a bad
+// vertex line that is really the first polygon (a vertex count larger than the data).
+bool looks_like_polygon(const std::vector<Token>& tokens) {
+  std::size_t n = 0;
+  const std::string_view first = tokens[0].text;
+  const auto [end, ec] = std::from_chars(first.data(), first.data() + first.size(), n);
+  return ec == std::errc() && end == first.data() + first.size() && n >= 3 &&
+         n == tokens.size() - 1;
+}
+
 void read_vertices(RecordReader& reader, std::vector<Token>& tokens, const Header& header,
                    BoneMesh& mesh) {
   const bool with_normals = header.format == BoneFileFormat::NormAscii;
   const std::size_t numbers = with_normals ? 6 : 3;
   const char* layout = with_normals ? "(x y z nx ny nz)" : "(x y z)";
-  mesh.vertices.reserve(header.vertex_count);
-  if (with_normals) mesh.normals.reserve(header.vertex_count);
+  const std::size_t room = reservable(header.vertex_count, reader,
+                                      with_normals ? kMinNormVertexBytes : kMinAsciiVertexBytes);
+  mesh.vertices.reserve(room);
+  if (with_normals) mesh.normals.reserve(room);
   for (std::uint64_t v = 0; v < header.vertex_count; ++v) {
     const std::string what = "vertex " + std::to_string(v + 1);
     if (!reader.next(tokens)) {
@@ -299,9 +315,15 @@ void read_vertices(RecordReader& reader, std::vector<Token>& tokens, const Heade
                       plural(header.vertex_count, "vertex") + " (" + header.declared() + ")");
     }
     if (tokens.size() != numbers) {
+      const std::string hint =
+          looks_like_polygon(tokens)
+              ? "; it looks like a polygon: does the file have fewer than the " +
+                    plural(header.vertex_count, "vertex") + " declared on line " +
+                    std::to_string(header.counts_line) + "?"
+              : std::string();
       reader.fail(tokens.size() > numbers ? tokens[numbers] : tokens[0],
                   what + ": expected " + std::to_string(numbers) + " numbers " + layout +
-                      ", found " + std::to_string(tokens.size()));
+                      ", found " + std::to_string(tokens.size()) + hint);
     }
     double value[6] = {};
     for (std::size_t k = 0; k < numbers; ++k) value[k] = parse_number(reader, tokens[k], what);
@@ -315,7 +337,7 @@ void read_polygons(RecordReader& reader, std::vector<Token>& tokens, const Heade
   // Ascii1990 counts vertices from 1, NORM_ASCII from 0.
   const long long first = header.format == BoneFileFormat::NormAscii ? 0 : 1;
   const long long last = first + static_cast<long long>(header.vertex_count) - 1;
-  mesh.polygons.reserve(header.polygon_count);
+  mesh.polygons.reserve(reservable(header.polygon_count, reader, kMinPolygonBytes));
   for (std::uint64_t p = 0; p < header.polygon_count; ++p) {
     const std::string what = "polygon " + std::to_string(p + 1);
     if (!reader.next(tokens)) {
@@ -503,7 +525,7 @@ BoneMesh parse_bone_file(const std::string& text, const std::string& file_name) 
   std::vector<Token> tokens;
   const Header header = read_header(reader, tokens);
   if (header.format == BoneFileFormat::NormAscii) read_bounding_box(reader, tokens, header);
-  check_counts_fit(reader, header);
+  check_counts_plausible(reader, header);
 
   BoneMesh mesh;
   read_vertices(reader, tokens, header, mesh);

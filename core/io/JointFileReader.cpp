@@ -161,13 +161,26 @@ class JointFileParser {
       if (t.text == "bone") {
         segment.bone_files.push_back(ts_.next("a bone file name").text);
       } else if (t.text == "beginfiles") {
-        while (!ts_.accept("endfiles")) segment.bone_files.push_back(ts_.next("'endfiles'").text);
+        while (!ts_.accept("endfiles")) {
+          const Token file = ts_.next("'endfiles'");
+          if (file.text == "endsegment" || file.text.rfind("begin", 0) == 0) {
+            ts_.fail(file.where, "'" + file.text + "' inside the bone files of segment " +
+                                     segment.name + ": 'endfiles' is missing");
+          }
+          segment.bone_files.push_back(file.text);
+        }
       } else if (t.text == "files:" || t.text == "files") {
         declared_file_count_ = ts_.next_count("the number of bone files", 1000);
       } else if (t.text == "filenames:" || t.text == "filenames") {
         // 1990: `files: N` then `filenames: a b ...` with N names.
         for (int i = 0; i < declared_file_count_; ++i) {
-          segment.bone_files.push_back(ts_.next("a bone file name").text);
+          const Token file = ts_.next("a bone file name");
+          if (file.text == "endsegment" || file.text.rfind("begin", 0) == 0) {
+            ts_.fail(t.where, "'files: " + std::to_string(declared_file_count_) + "' declares " +
+                                  std::to_string(declared_file_count_) + " bone files but '" +
+                                  t.text + "' lists " + std::to_string(i));
+          }
+          segment.bone_files.push_back(file.text);
         }
         declared_file_count_ = 0;
       } else if (t.text == "name:" || t.text == "name") {
@@ -285,7 +298,12 @@ class JointFileParser {
         joint.name = name_token.text;
         has_name = true;
       } else if (t.text == "segments") {
+        if (!ts_.same_line(t)) ts_.fail(t.where, "'segments' needs the parent and the child segment");
         const Token parent = ts_.next("the parent segment");
+        if (!ts_.same_line(t)) {
+          ts_.fail(t.where, "'segments' needs the parent and the child segment; found only " +
+                                parent.text);
+        }
         const Token child = ts_.next("the child segment");
         pending.parent = {parent.text, parent.where};
         pending.child = {child.text, child.where};
@@ -332,6 +350,10 @@ class JointFileParser {
   void parse_order(const Token& keyword, Joint& joint) {
     std::set<std::string> seen;
     for (int i = 0; i < 4; ++i) {
+      if (!ts_.same_line(keyword)) {
+        ts_.fail(keyword.where, "order needs 4 steps, a permutation of t r1 r2 r3; found " +
+                                    std::to_string(i));
+      }
       const Token step = ts_.next("a step of the order (t, r1, r2 or r3)");
       JointStep s;
       if (step.text == "t") s = JointStep::Translation;
@@ -347,7 +369,6 @@ class JointFileParser {
       }
       joint.order[i] = s;
     }
-    (void)keyword;
   }
 
   void parse_axis(const Token& keyword, Eigen::Vector3d& axis) {
@@ -373,6 +394,16 @@ class JointFileParser {
     for (int i = 0; count < 0 ? i == 0 || ts_.next_is("constant") || ts_.next_is("function")
                               : i < count;
          ++i) {
+      // The next line's keyword where a term should be: the term (or a counted one) is missing.
+      if (!ts_.at_end() && !ts_.next_is("constant") && !ts_.next_is("function") &&
+          !ts_.same_line(keyword)) {
+        if (count > 0) {
+          ts_.fail(keyword.where, keyword.text + " declares " + std::to_string(count) +
+                                      " terms but gives " + std::to_string(i));
+        }
+        ts_.fail(keyword.where,
+                 keyword.text + " needs 'constant VALUE' or 'function fN(coordinate)'");
+      }
       const Token kind = ts_.next("'constant' or 'function'");
       if (kind.text == "constant") {
         target.terms.push_back(DofTerm::make_constant(ts_.next_number("the constant")));
@@ -497,6 +528,12 @@ class JointFileParser {
       std::vector<double> x = curve.x(), y = curve.y();
       for (double& v : x) v = from_file_units(v, units[f].x_scale);
       for (double& v : y) v = from_file_units(v, units[f].y_scale);
+      // Points valid in degrees can collapse or overflow in radians (denormal steps).
+      if (auto problem = ScalarFunction::find_problem(x, y)) {
+        ts_.fail(function_where_[f], "function " + model().functions[f].name +
+                                         ", converted from degrees to radians: " +
+                                         problem->second);
+      }
       curve.set_points(std::move(x), std::move(y));
     }
     for (Joint& joint : model().joints) {

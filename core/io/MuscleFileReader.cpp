@@ -115,6 +115,8 @@ class MuscleFileParser {
       } else if (is_kept_unused(t.text)) {
         once(seen, t, t.text.c_str());
         muscle.extra_parameters.emplace_back(t.text, ts_.next_number(t.text.c_str()));
+      } else if (t.text == "beginmuscle") {
+        ts_.fail(t.where, "'beginmuscle' inside muscle " + muscle.name + ": 'endmuscle' is missing");
       } else if (t.text.rfind("begin", 0) == 0 || t.text.rfind("end", 0) == 0) {
         ts_.fail(t.where, "'" + t.text + "' inside muscle " + muscle.name +
                               (t.text.rfind("begin", 0) == 0 ? ": unsupported block"
@@ -216,8 +218,10 @@ class MuscleFileParser {
     for (;;) {
       const Token t = ts_.next("'endgroups'");
       if (t.text == "endgroups") return;
+      // A muscle's keyword is no group name: the list ran on past a missing endgroups.
       if (t.text.rfind("begin", 0) == 0 || t.text == "endmuscle" || t.text == "endpoints" ||
-          t.text == "(" || t.text == ")" || t.text == ",") {
+          t.text == "(" || t.text == ")" || t.text == "," || find_parameter(t.text) ||
+          is_kept_unused(t.text)) {
         ts_.fail(t.where, "'endgroups' is missing in muscle " + muscle.name + " (found '" +
                               t.text + "')");
       }
@@ -242,7 +246,9 @@ class MuscleFileParser {
       }
       PathPoint point;
       for (int i = 0; i < 3; ++i) point.position[i] = ts_.next_number("a point coordinate");
+      const Token keyword = ts_.peek("'segment'");
       ts_.expect("segment");
+      if (!ts_.same_line(keyword)) ts_.fail(keyword.where, "'segment' needs a segment name");
       const Token segment = ts_.next("a segment name");
       point.segment = model_.find_segment(segment.text);
       if (point.segment < 0) ts_.fail(segment.where, "unknown segment '" + segment.text + "'");
@@ -252,8 +258,19 @@ class MuscleFileParser {
         } else if (ts_.next_is("ranges")) {
           const Token ranges = ts_.next("");
           const int count = ts_.next_count("the number of ranges", 8);
-          for (int i = 0; i < count; ++i) point.ranges.push_back(parse_range());
-          (void)ranges;
+          for (int i = 0; i < count; ++i) {
+            // The next point (a number on another line) or endpoints where a coordinate
+            // name should be: too few ranges.
+            double number;
+            if (ts_.next_is("endpoints") ||
+                (!ts_.at_end() && !ts_.same_line(ranges) &&
+                 TokenStream::parse_number(ts_.peek("").text, number))) {
+              ts_.fail(ranges.where, "'ranges " + std::to_string(count) + "' declares " +
+                                         std::to_string(count) + " ranges but gives " +
+                                         std::to_string(i));
+            }
+            point.ranges.push_back(parse_range());
+          }
         } else {
           break;
         }

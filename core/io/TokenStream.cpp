@@ -95,9 +95,25 @@ std::pair<double, double> TokenStream::next_pair(const char* expected) {
     fail(open.where, std::string("expected ") + expected + " as '(a, b)', found '" + open.text + "'");
   }
   ++position_;
+  // A pair cut short ("(1, 2" and then the next line) is reported at its '(', not at
+  // whatever the next line holds.
+  const auto check_continues = [&](const char* punctuation) {
+    if (at_end() || same_line(open)) return;
+    const Token& t = tokens_[position_];
+    double number;
+    if (punctuation ? t.text == punctuation : parse_number(t.text, number)) return;
+    fail(open.where, std::string(expected) + " is not closed: expected " +
+                         (punctuation ? std::string("'") + punctuation + "'" : "a number") +
+                         " on its line, found '" + t.text + "' on line " +
+                         std::to_string(t.where.line));
+  };
+  check_continues(nullptr);
   const double a = next_number("a number");
+  check_continues(",");
   expect(",");
+  check_continues(nullptr);
   const double b = next_number("a number");
+  check_continues(")");
   expect(")");
   return {a, b};
 }

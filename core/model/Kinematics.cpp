@@ -1,6 +1,7 @@
 #include "model/Kinematics.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <stdexcept>
 
 namespace reconsim {
@@ -10,6 +11,7 @@ State::State(const Model& model) {
   for (const Coordinate& c : model.coordinates) q.push_back(c.default_value);
   plan_kinematics(model, *this);
   update_kinematics(model, *this);
+  segment_twists.assign(model.segments.size() * model.coordinates.size(), Twist{});
 }
 
 double dof_value(const Model& model, const Dof& dof, const State& state) {
@@ -41,6 +43,83 @@ RigidTransform joint_transform(const Model& model, const Joint& joint, const Sta
     }
   }
   return t;
+}
+
+namespace {
+
+// Maps a twist given in a frame placed by `t` (velocity field at that frame's origin)
+// to the outer frame: the adjoint of t.
+Twist transform_twist(const RigidTransform& t, const Eigen::Vector3d& angular,
+                      const Eigen::Vector3d& linear) {
+  const Eigen::Vector3d w = t.rotation * angular;
+  return {w, t.rotation * linear + t.translation.cross(w)};
+}
+
+// Adds, for each coordinate the joint depends on, the joint's partial velocity
+// (child relative to parent, in the parent's frame at its origin) to `out`,
+// mapped through `placed` and multiplied by `sign`.
+void add_joint_twists(const Model& model, const Joint& joint, const State& state,
+                      const RigidTransform& placed, double sign, Twist* out) {
+  RigidTransform prefix;  // the steps before the current one
+  for (JointStep step : joint.order) {
+    if (step == JointStep::Translation) {
+      Eigen::Vector3d offset;
+      for (int axis = 0; axis < 3; ++axis) {
+        const Dof& dof = joint.dofs[kTx + axis];
+        offset[axis] = dof_value(model, dof, state);
+        for (const DofTerm& term : dof.terms) {
+          if (term.kind != DofTerm::Kind::Function) continue;
+          const double rate =
+              model.functions[term.function].curve.derivative(state.q[term.coordinate]);
+          const Eigen::Vector3d linear = prefix.rotation.col(axis) * (rate * sign);
+          const Twist t = transform_twist(placed, Eigen::Vector3d::Zero(), linear);
+          out[term.coordinate].angular += t.angular;
+          out[term.coordinate].linear += t.linear;
+        }
+      }
+      prefix.translation += prefix.rotation * offset;
+    } else {
+      const int axis = static_cast<int>(step) - static_cast<int>(JointStep::Rotation1);
+      const Dof& dof = joint.dofs[kR1 + axis];
+      for (const DofTerm& term : dof.terms) {
+        if (term.kind != DofTerm::Kind::Function) continue;
+        const double rate =
+            model.functions[term.function].curve.derivative(state.q[term.coordinate]);
+        // A rotation about the axis through the prefix's origin: the velocity field
+        // at the parent's origin is omega x (0 - origin).
+        const Eigen::Vector3d angular = prefix.rotation * joint.axes[axis] * (rate * sign);
+        const Eigen::Vector3d linear = prefix.translation.cross(angular);
+        const Twist t = transform_twist(placed, angular, linear);
+        out[term.coordinate].angular += t.angular;
+        out[term.coordinate].linear += t.linear;
+      }
+      prefix.rotation = prefix.rotation *
+                        Eigen::AngleAxisd(dof_value(model, dof, state), joint.axes[axis])
+                            .toRotationMatrix();
+    }
+  }
+}
+
+}  // namespace
+
+void update_velocities(const Model& model, State& state) {
+  const std::size_t n = state.q.size();
+  state.segment_twists.resize(model.segments.size() * n);  // no-op once sized
+  Twist* root = &state.segment_twists[state.root_segment * n];
+  std::fill(root, root + n, Twist{});
+  for (const KinematicStep& step : state.walk) {
+    const Twist* from = &state.segment_twists[step.from_segment * n];
+    Twist* to = &state.segment_twists[step.to_segment * n];
+    std::copy(from, from + n, to);
+    const Joint& joint = model.joints[step.joint];
+    if (step.reversed) {
+      // to = from * J^-1: the joint's motion, inverted, as seen from the joint's
+      // parent frame, which is the segment being placed.
+      add_joint_twists(model, joint, state, state.segment_to_root[step.to_segment], -1.0, to);
+    } else {
+      add_joint_twists(model, joint, state, state.segment_to_root[step.from_segment], 1.0, to);
+    }
+  }
 }
 
 void plan_kinematics(const Model& model, State& state) {

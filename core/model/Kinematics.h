@@ -23,4 +23,10 @@ void plan_kinematics(const Model& model, State& state);
 // Allocates nothing once the state was prepared for the model.
 void update_kinematics(const Model& model, State& state);
 
+// Fills state.segment_twists: for every segment and coordinate, the partial
+// velocity of the segment's frame (section 3.2.4, equations 1-3, summed over every
+// joint between the segment and the root). Call after update_kinematics().
+// Allocates nothing.
+void update_velocities(const Model& model, State& state);
+
 }  // namespace reconsim

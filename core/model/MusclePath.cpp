@@ -28,4 +28,56 @@ double muscle_tendon_length(const Model& model, int muscle, const State& state) 
   return length;
 }
 
+namespace {
+
+// Calls visit(unit direction from a to b, point a, segment a, point b, segment b)
+// for each line of the path between consecutive active points.
+template <class Visit>
+void for_each_line(const Model& model, int muscle, const State& state, Visit visit) {
+  bool have_previous = false;
+  Eigen::Vector3d previous;
+  int previous_segment = -1;
+  for (const PathPoint& point : model.muscles[muscle].points) {
+    if (!is_point_active(point, state)) continue;
+    const Eigen::Vector3d current = point_in_root(point, state);
+    if (have_previous) {
+      const Eigen::Vector3d line = current - previous;
+      const double length = line.norm();
+      // Coincident points have no direction and add nothing to the length's rate.
+      if (length > 0) visit(line / length, previous, previous_segment, current, point.segment);
+    }
+    previous = current;
+    previous_segment = point.segment;
+    have_previous = true;
+  }
+}
+
+}  // namespace
+
+double moment_arm(const Model& model, int muscle, int coordinate, const State& state) {
+  double rate = 0.0;  // dL/dq
+  for_each_line(model, muscle, state,
+                [&](const Eigen::Vector3d& u, const Eigen::Vector3d& a, int sa,
+                    const Eigen::Vector3d& b, int sb) {
+                  if (sa == sb) return;  // a line within one segment keeps its length
+                  rate += u.dot(state.twist(sb, coordinate).velocity_of(b) -
+                                state.twist(sa, coordinate).velocity_of(a));
+                });
+  return -rate;
+}
+
+void moment_arms(const Model& model, int muscle, const State& state, double* out) {
+  const int n = static_cast<int>(state.q.size());
+  for (int c = 0; c < n; ++c) out[c] = 0.0;
+  for_each_line(model, muscle, state,
+                [&](const Eigen::Vector3d& u, const Eigen::Vector3d& a, int sa,
+                    const Eigen::Vector3d& b, int sb) {
+                  if (sa == sb) return;
+                  for (int c = 0; c < n; ++c) {
+                    out[c] -= u.dot(state.twist(sb, c).velocity_of(b) -
+                                    state.twist(sa, c).velocity_of(a));
+                  }
+                });
+}
+
 }  // namespace reconsim

@@ -19,4 +19,12 @@ Eigen::Vector3d point_in_root(const PathPoint& point, const State& state);
 // after update_kinematics(). Allocates nothing.
 double muscle_tendon_length(const Model& model, int muscle, const State& state);
 
+// Moment arms by the partial-velocity method (section 3.2.4, equations 1-4, summed
+// over every joint the muscle spans): r = -dL/dq, so a positive moment arm means
+// the muscle's force drives q positive. Needs update_kinematics() and
+// update_velocities(). Exact within a region where the active points do not change.
+double moment_arm(const Model& model, int muscle, int coordinate, const State& state);
+// All coordinates at once into out[0 .. coordinate count). Allocates nothing.
+void moment_arms(const Model& model, int muscle, const State& state, double* out);
+
 }  // namespace reconsim

@@ -3,7 +3,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
+
+#include "model/MuscleTendon.h"
 
 namespace reconsim {
 
@@ -22,6 +25,17 @@ struct RigidTransform {
     Eigen::Matrix3d rt = rotation.transpose();
     return {rt, -(rt * translation)};
   }
+};
+
+// How a segment's frame moves per unit rate of one coordinate, in the root frame:
+// `angular` is its angular velocity and `linear` the velocity of the root-frame
+// point at the origin, so a point x of the segment (in root coordinates) moves
+// with angular.cross(x) + linear. These are the partial velocities of section 3.2.4.
+struct Twist {
+  Eigen::Vector3d angular = Eigen::Vector3d::Zero();
+  Eigen::Vector3d linear = Eigen::Vector3d::Zero();
+
+  Eigen::Vector3d velocity_of(const Eigen::Vector3d& x) const { return angular.cross(x) + linear; }
 };
 
 // How the joints are walked from the root segment: computed once per model
@@ -44,6 +58,20 @@ class State {
   std::vector<RigidTransform> segment_to_root;  // one per segment
   std::vector<KinematicStep> walk;              // joint order from the root
   int root_segment = 0;
+  // Valid after update_velocities(): [segment * coordinate count + coordinate].
+  std::vector<Twist> segment_twists;
+
+  // Valid after evaluate_pose(): per muscle, its length and force equilibrium, and
+  // its moment arms about every coordinate ([muscle * coordinate count + coordinate]).
+  std::vector<MuscleTendonEquilibrium> muscles;
+  std::vector<double> moment_arms;
+
+  double moment_arm(int muscle, int coordinate) const {
+    return moment_arms[static_cast<std::size_t>(muscle) * q.size() + coordinate];
+  }
+  const Twist& twist(int segment, int coordinate) const {
+    return segment_twists[static_cast<std::size_t>(segment) * q.size() + coordinate];
+  }
 };
 
 }  // namespace reconsim

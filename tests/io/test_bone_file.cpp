@@ -447,6 +447,12 @@ TEST(BoneFileErrors, TruncatedFile) {
   for (int i = 0; i < 4; ++i) text += long_zero + " " + long_zero + " " + long_zero + "\n";
   text += "3 1 2 3\n";
   expect_error(text, "bone.asc:6", "the file ends after 1 of 2 polygons");
+  // A vertex count one too large with the shortest records: the first polygon is read as a
+  // vertex, and the message says so.
+  expect_error("NORM_ASCII\n4 1\n0 1 0 1 0 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n",
+               "bone.asc:7:1",
+               "vertex 4: expected 6 numbers (x y z nx ny nz), found 4; it looks like a polygon: "
+               "does the file have fewer than the 4 vertices declared on line 2?");
   // Every prefix of a valid file is either valid or a ParseError.
   const std::string cube = kNormCube;
   for (std::size_t length = 0; length < cube.size(); ++length) {
@@ -478,10 +484,10 @@ TEST(BoneFileErrors, BadCounts) {
   expect_error("-4 2\n", "bone.asc:1:1", "the number of vertices must not be negative");
   expect_error("4 -2\n", "bone.asc:1:3", "the number of polygons must not be negative");
   expect_error("2000000000 5\n0 0 0\n", "bone.asc:1",
-               "declares 2000000000 vertices and 5 polygons, but the rest of the file (6 bytes)");
+               "declares 2000000000 vertices and 5 polygons, more than the rest of the file "
+               "(6 bytes) could hold");
   expect_error("1000000000000 5\n0 0 0\n", "bone.asc:1:1", "too many vertices");
-  expect_error("3 1000000000000000000\n0 0 0\n0 0 0\n0 0 0\n3 1 2 3\n", "bone.asc:1",
-               "cannot hold that many");
+  expect_error("3 1000000000000000000\n0 0 0\n0 0 0\n0 0 0\n3 1 2 3\n", "bone.asc:1", "could hold");
   expect_error("NORM_ASCII\n99999999999 0\n0 0 0 0 0 0\n", "bone.asc:2:1", "too many vertices");
   expect_error("4 99999999999999999999\n", "bone.asc:1:3", "too large");
 }

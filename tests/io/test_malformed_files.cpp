@@ -295,5 +295,85 @@ TEST(MalformedFiles, SixtyFourKilobytesOfRandomBytes) {
   }
 }
 
+// ---------------------------------------------------------------------------------------
+// Beyond the corpus: every file one cut or one line away from the valid base models either
+// loads or gives a ParseError at a line of the file (no other exception, no crash).
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::string joined(const std::vector<std::string>& lines) {
+  std::string text;
+  for (const std::string& line : lines) text += line + "\n";
+  return text;
+}
+
+// The variants of `text`: every byte prefix, every line left out, every line doubled.
+std::vector<std::string> variants_of(const std::string& text) {
+  std::vector<std::string> variants;
+  for (std::size_t n = 0; n < text.size(); ++n) variants.push_back(text.substr(0, n));
+  const std::vector<std::string> lines = lines_of(text);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    std::vector<std::string> without = lines;
+    without.erase(without.begin() + static_cast<std::ptrdiff_t>(i));
+    variants.push_back(joined(without));
+    std::vector<std::string> doubled = lines;
+    doubled.insert(doubled.begin() + static_cast<std::ptrdiff_t>(i), lines[i]);
+    variants.push_back(joined(doubled));
+  }
+  return variants;
+}
+
+void check_variants(const std::string& base_name, bool muscle_file) {
+  TempDir dir;
+  const std::string base = read_text(malformed_dir() + "/" + base_name);
+  ASSERT_FALSE(base.empty()) << base_name;
+  const std::string path = dir.path() + (muscle_file ? "/variant.msl" : "/variant.jnt");
+  // The 1990 muscle file is read with the 1990 joint file.
+  const std::string joint_file =
+      malformed_dir() + (base_name == "base_1990.msl" ? "/base_1990.jnt" : "/base.jnt");
+  int rejected = 0;
+  const std::vector<std::string> variants = variants_of(base);
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    {
+      std::ofstream out(path, std::ios::binary | std::ios::trunc);
+      out << variants[v];
+    }
+    const Outcome outcome = outcome_of([&] {
+      if (muscle_file) {
+        load_model(joint_file, path);
+      } else {
+        load_model(path);
+      }
+    });
+    if (outcome.other == "nothing was thrown") continue;
+    ++rejected;
+    ASSERT_TRUE(outcome.parse_error) << base_name << " variant " << v << ": " << outcome.other
+                                     << "\n" << variants[v];
+    EXPECT_EQ(outcome.where.file, path) << outcome.what << "\n" << variants[v];
+    const int line_count = static_cast<int>(lines_of(variants[v]).size());
+    EXPECT_GE(outcome.where.line, 0) << outcome.what;
+    EXPECT_LE(outcome.where.line, line_count) << outcome.what << "\n" << variants[v];
+    EXPECT_FALSE(outcome.message.empty()) << outcome.what;
+  }
+  EXPECT_GT(rejected, 0) << base_name;
+}
+
+TEST(MalformedFiles, VariantsOfTheLaterDialectJointFile) { check_variants("base.jnt", false); }
+TEST(MalformedFiles, VariantsOfThe1990JointFile) { check_variants("base_1990.jnt", false); }
+TEST(MalformedFiles, VariantsOfTheLaterDialectMuscleFile) { check_variants("base.msl", true); }
+TEST(MalformedFiles, VariantsOfThe1990MuscleFile) { check_variants("base_1990.msl", true); }
+
 }  // namespace
 }  // namespace reconsim

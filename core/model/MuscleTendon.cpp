@@ -1,0 +1,163 @@
+#include "model/MuscleTendon.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace reconsim {
+
+MuscleTendonParameters MuscleTendonParameters::of(const Model& model, int muscle) {
+  MuscleTendonParameters p;
+  p.max_force = model.parameter(muscle, MuscleParameter::MaxForce);
+  p.optimal_fiber_length = model.parameter(muscle, MuscleParameter::OptimalFiberLength);
+  p.tendon_slack_length = model.parameter(muscle, MuscleParameter::TendonSlackLength);
+  p.pennation_angle = model.parameter(muscle, MuscleParameter::PennationAngle);
+  p.activation = model.parameter(muscle, MuscleParameter::Activation);
+  p.tendon_force_length = model.curve(muscle, MuscleCurve::TendonForceLength);
+  p.active_force_length = model.curve(muscle, MuscleCurve::ActiveForceLength);
+  p.passive_force_length = model.curve(muscle, MuscleCurve::PassiveForceLength);
+  return p;
+}
+
+namespace {
+
+double curve_value(const ScalarFunction* f, double x) { return f ? f->value(x) : 0.0; }
+double curve_slope(const ScalarFunction* f, double x) { return f ? f->derivative(x) : 0.0; }
+
+// Everything about the fibers at one fiber length lM, with the thickness
+// w = l0M sin(alpha0) held constant.
+struct Fibers {
+  double length = 0.0;
+  double projected = 0.0;  // lM cos(alpha), along the tendon
+  double cos_alpha = 1.0;
+  double active = 0.0;   // a fA, normalized by F0M, along the fibers
+  double passive = 0.0;  // fP
+};
+
+class Solver {
+ public:
+  Solver(const MuscleTendonParameters& p, double lmt)
+      : p_(p),
+        lmt_(lmt),
+        width_(p.optimal_fiber_length * std::sin(p.pennation_angle)),
+        a_(std::clamp(p.activation, 0.0, 1.0)) {}
+
+  Fibers fibers(double length) const {
+    Fibers f;
+    f.length = std::max(length, width_);
+    f.projected = std::sqrt(std::max(f.length * f.length - width_ * width_, 0.0));
+    f.cos_alpha = f.length > 0 ? f.projected / f.length : 1.0;
+    const double normalized = f.length / p_.optimal_fiber_length;
+    f.active = a_ * curve_value(p_.active_force_length, normalized);
+    f.passive = curve_value(p_.passive_force_length, normalized);
+    return f;
+  }
+
+  double strain(const Fibers& f) const {
+    return (lmt_ - f.projected - p_.tendon_slack_length) / p_.tendon_slack_length;
+  }
+
+  // Tendon force minus the fibers' force along the tendon, normalized by F0M:
+  // positive while the fibers are too short, negative once they are too long.
+  double residual(const Fibers& f) const {
+    return curve_value(p_.tendon_force_length, strain(f)) - (f.active + f.passive) * f.cos_alpha;
+  }
+
+  double residual_slope(const Fibers& f) const {
+    const double l0 = p_.optimal_fiber_length;
+    const double normalized = f.length / l0;
+    const double projected_rate = f.projected > 0 ? f.length / f.projected : 1e12;
+    const double cos_rate =
+        f.projected > 0 ? width_ * width_ / (f.projected * f.length * f.length) : 1e12;
+    const double tendon_rate = curve_slope(p_.tendon_force_length, strain(f)) *
+                               (-projected_rate / p_.tendon_slack_length);
+    const double fiber_rate = (a_ * curve_slope(p_.active_force_length, normalized) +
+                               curve_slope(p_.passive_force_length, normalized)) /
+                              l0;
+    return tendon_rate - fiber_rate * f.cos_alpha - (f.active + f.passive) * cos_rate;
+  }
+
+  MuscleTendonEquilibrium solve() const {
+    const double ls = p_.tendon_slack_length;
+    if (lmt_ <= ls) return result(fibers(width_), /*slack=*/true, 0);
+    // The fiber length at which the tendon is just slack: no shorter fibers than
+    // `low` (fully pennate), no longer than `high` (zero tendon strain).
+    const double low = width_;
+    const double high = std::sqrt((lmt_ - ls) * (lmt_ - ls) + width_ * width_);
+    if (!p_.tendon_force_length) return result(fibers(high), false, 0);  // a rigid tendon
+
+    Fibers f_low = fibers(low), f_high = fibers(high);
+    if (residual(f_high) >= 0) return result(f_high, false, 0);  // no fiber force at slack
+    if (residual(f_low) <= 0) return result(f_low, false, 0);
+
+    // The dissertation's guess: the tendon stretched about as much as at F0M.
+    const double guess_projected = std::max(lmt_ - ls * 1.02, 0.0);
+    double x = std::clamp(std::sqrt(guess_projected * guess_projected + width_ * width_), low, high);
+    double a = low, b = high;  // residual(a) > 0 > residual(b)
+    double step = b - a, previous_step = step;
+    Fibers f = fibers(x);
+    double r = residual(f);
+    int iterations = 0;
+    constexpr double kForceTolerance = 1e-12;
+    for (; iterations < 200 && std::abs(r) > kForceTolerance; ++iterations) {
+      (r > 0 ? a : b) = x;
+      if (b - a <= 1e-15 * high) break;
+      const double slope = residual_slope(f);
+      const double newton = slope != 0 ? x - r / slope : a - 1.0;
+      // Newton where it stays inside the bracket and converges fast enough;
+      // otherwise halve the bracket (Numerical Recipes' rtsafe).
+      if (newton <= a || newton >= b || std::abs(2.0 * r) > std::abs(previous_step * slope)) {
+        previous_step = step;
+        step = 0.5 * (b - a);
+        x = a + step;
+      } else {
+        previous_step = step;
+        step = newton - x;
+        x = newton;
+      }
+      f = fibers(x);
+      r = residual(f);
+    }
+    return result(f, false, iterations);
+  }
+
+ private:
+  MuscleTendonEquilibrium result(const Fibers& f, bool slack, int iterations) const {
+    MuscleTendonEquilibrium e;
+    const double ls = p_.tendon_slack_length;
+    e.muscle_tendon_length = lmt_;
+    e.fiber_length = f.length;
+    e.normalized_fiber_length = f.length / p_.optimal_fiber_length;
+    e.pennation_angle = std::acos(std::clamp(f.cos_alpha, -1.0, 1.0));
+    e.slack = slack;
+    e.iterations = iterations;
+    if (slack) {
+      e.tendon_length = std::max(lmt_ - f.projected, 0.0);
+      e.tendon_stretch = e.tendon_length - ls;
+      e.tendon_strain = e.tendon_stretch / ls;
+      return e;  // no force anywhere
+    }
+    e.tendon_length = lmt_ - f.projected;
+    e.tendon_stretch = e.tendon_length - ls;
+    e.tendon_strain = e.tendon_stretch / ls;
+    e.active_fiber_force = p_.max_force * f.active;
+    e.passive_fiber_force = p_.max_force * f.passive;
+    // At equilibrium the tendon carries what the fibers pull along it; taking the
+    // fibers' side keeps a rigid tendon and the bracket ends consistent.
+    e.tendon_force = (e.active_fiber_force + e.passive_fiber_force) * f.cos_alpha;
+    return e;
+  }
+
+  const MuscleTendonParameters& p_;
+  double lmt_;
+  double width_;
+  double a_;
+};
+
+}  // namespace
+
+MuscleTendonEquilibrium solve_isometric(const MuscleTendonParameters& parameters,
+                                        double muscle_tendon_length) {
+  return Solver(parameters, muscle_tendon_length).solve();
+}
+
+}  // namespace reconsim
