@@ -6,6 +6,9 @@ add_library(reconsim_cli STATIC
   cli/InfoCommand.cpp
   cli/CheckCommand.cpp
   cli/ConvertCommand.cpp
+  cli/EvalCommand.cpp
+  cli/SweepCommand.cpp
+  cli/ModelArguments.cpp
   cli/ModelJson.cpp)
 target_include_directories(reconsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reconsim_cli PUBLIC reconsim_io nlohmann_json::nlohmann_json CLI11::CLI11)

@@ -10,6 +10,8 @@ int main(int argc, char** argv) {
   reconsim::add_info_command(app, status);
   reconsim::add_check_command(app, status);
   reconsim::add_convert_command(app, status);
+  reconsim::add_eval_command(app, status);
+  reconsim::add_sweep_command(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -4,3 +4,8 @@ add_executable(bench_io bench_io.cpp)
 target_link_libraries(bench_io PRIVATE reconsim_io benchmark::benchmark)
 target_compile_definitions(bench_io PRIVATE
   RECONSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_engine bench_engine.cpp)
+target_link_libraries(bench_engine PRIVATE reconsim_io benchmark::benchmark)
+target_compile_definitions(bench_engine PRIVATE
+  RECONSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

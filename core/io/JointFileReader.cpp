@@ -298,11 +298,13 @@ class JointFileParser {
         joint.name = name_token.text;
         has_name = true;
       } else if (t.text == "segments") {
-        if (!ts_.same_line(t)) ts_.fail(t.where, "'segments' needs the parent and the child segment");
+        if (!ts_.same_line(t)) {
+          ts_.fail(t.where, "'segments' needs the parent and the child segment");
+        }
         const Token parent = ts_.next("the parent segment");
         if (!ts_.same_line(t)) {
-          ts_.fail(t.where, "'segments' needs the parent and the child segment; found only " +
-                                parent.text);
+          ts_.fail(t.where,
+                   "'segments' needs the parent and the child segment; found only " + parent.text);
         }
         const Token child = ts_.next("the child segment");
         pending.parent = {parent.text, parent.where};
@@ -351,8 +353,8 @@ class JointFileParser {
     std::set<std::string> seen;
     for (int i = 0; i < 4; ++i) {
       if (!ts_.same_line(keyword)) {
-        ts_.fail(keyword.where, "order needs 4 steps, a permutation of t r1 r2 r3; found " +
-                                    std::to_string(i));
+        ts_.fail(keyword.where,
+                 "order needs 4 steps, a permutation of t r1 r2 r3; found " + std::to_string(i));
       }
       const Token step = ts_.next("a step of the order (t, r1, r2 or r3)");
       JointStep s;
@@ -531,8 +533,7 @@ class JointFileParser {
       // Points valid in degrees can collapse or overflow in radians (denormal steps).
       if (auto problem = ScalarFunction::find_problem(x, y)) {
         ts_.fail(function_where_[f], "function " + model().functions[f].name +
-                                         ", converted from degrees to radians: " +
-                                         problem->second);
+                                         ", converted from degrees to radians: " + problem->second);
       }
       curve.set_points(std::move(x), std::move(y));
     }

@@ -86,8 +86,8 @@ LoadedModel load_model(const std::string& path, const std::string& muscle_path,
     if (!fs::is_regular_file(loaded.muscle_file, error)) {
       if (muscle_path.empty() && !joints.muscle_file.empty()) {
         throw ParseError(muscle_file_reference(loaded.joint_file, options),
-                         "the muscle file '" + joints.muscle_file + "' does not exist (looked for " +
-                             loaded.muscle_file + ")");
+                         "the muscle file '" + joints.muscle_file +
+                             "' does not exist (looked for " + loaded.muscle_file + ")");
       }
       throw ParseError({loaded.muscle_file, 0, 0}, "the muscle file does not exist");
     }

@@ -116,7 +116,8 @@ class MuscleFileParser {
         once(seen, t, t.text.c_str());
         muscle.extra_parameters.emplace_back(t.text, ts_.next_number(t.text.c_str()));
       } else if (t.text == "beginmuscle") {
-        ts_.fail(t.where, "'beginmuscle' inside muscle " + muscle.name + ": 'endmuscle' is missing");
+        ts_.fail(t.where,
+                 "'beginmuscle' inside muscle " + muscle.name + ": 'endmuscle' is missing");
       } else if (t.text.rfind("begin", 0) == 0 || t.text.rfind("end", 0) == 0) {
         ts_.fail(t.where, "'" + t.text + "' inside muscle " + muscle.name +
                               (t.text.rfind("begin", 0) == 0 ? ": unsupported block"

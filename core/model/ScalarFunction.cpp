@@ -211,6 +211,26 @@ double ScalarFunction::derivative(double x) const {
   return b_[i] + dx * (2.0 * c_[i] + 3.0 * dx * d_[i]);
 }
 
+double ScalarFunction::value_and_derivative(double x, double& slope) const {
+  const std::size_t last = x_.size() - 1;
+  if (kind_ == FunctionKind::Step) {
+    slope = 0.0;
+    return value(x);
+  }
+  if (x < x_[0]) {
+    slope = b_[0];
+    return extrapolate(y_[0], x - x_[0], b_[0]);
+  }
+  if (x >= x_[last]) {
+    slope = b_[last];
+    return extrapolate(y_[last], x - x_[last], b_[last]);
+  }
+  const std::size_t i = segment_containing(x);
+  const double dx = x - x_[i];
+  slope = b_[i] + dx * (2.0 * c_[i] + 3.0 * dx * d_[i]);
+  return y_[i] + dx * (b_[i] + dx * (c_[i] + dx * d_[i]));
+}
+
 void ScalarFunction::set_points(std::vector<double> x, std::vector<double> y) {
   if (const auto problem = find_problem(x, y)) throw std::invalid_argument(problem->second);
   x_ = std::move(x);

@@ -48,6 +48,8 @@ class ScalarFunction {
   double value(double x) const;
   // dy/dx of the piece containing x (exact, not a finite difference); 0 for Step.
   double derivative(double x) const;
+  // value() and derivative() with one look-up of the piece, for solvers that need both.
+  double value_and_derivative(double x, double& slope) const;
 
   // Editing (the joint editor moves, adds and deletes knots). Each validates the new knots,
   // throws std::invalid_argument (std::out_of_range for a bad index) and leaves the function

@@ -87,7 +87,7 @@ TEST_F(Cli, InfoPrintsText) {
 }
 
 TEST_F(Cli, EveryCommandHasHelp) {
-  for (const char* command : {"", "info ", "check ", "convert "}) {
+  for (const char* command : {"", "info ", "check ", "convert ", "eval ", "sweep "}) {
     const CommandResult r = run(std::string(command) + "--help");
     EXPECT_EQ(r.status, 0) << command;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << command << r.out;
@@ -134,6 +134,91 @@ TEST_F(Cli, UnknownCommandsAndMissingModelsFail) {
   const CommandResult r = run("info '" + (dir_ / "nothing.jnt").string() + "'");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("nothing.jnt: error: no such file or folder"), std::string::npos) << r.err;
+}
+
+
+TEST_F(Cli, EvalJsonReportsEveryMuscleAtThePose) {
+  const CommandResult r = run("eval --pose knee_angle=-30,ankle_angle=10 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  EXPECT_DOUBLE_EQ(json["pose"]["knee_angle"].template get<double>(), -30.0);
+  EXPECT_DOUBLE_EQ(json["pose"]["ankle_angle"].template get<double>(), 10.0);
+  ASSERT_EQ(json["muscles"].size(), 44u);
+  for (const auto& m : json["muscles"]) {
+    // A moment is the tendon force times the moment arm, coordinate by coordinate.
+    for (const auto& [coordinate, arm] : m["moment_arms"].items()) {
+      EXPECT_NEAR(m["moments"][coordinate].template get<double>(),
+                  arm.template get<double>() * m["tendon_force"].template get<double>(), 1e-9)
+          << m["name"] << " " << coordinate;
+    }
+  }
+  // The soleus spans the ankle but not the knee.
+  const auto& sol = json["muscles"][33];
+  EXPECT_EQ(sol["name"], "SOL");
+  EXPECT_DOUBLE_EQ(sol["moment_arms"]["knee_angle"].template get<double>(), 0.0);
+  EXPECT_LT(sol["moment_arms"]["ankle_angle"].template get<double>(), 0.0);  // plantarflexor
+}
+
+TEST_F(Cli, SweepCsvAgreesWithEval) {
+  const CommandResult sweep =
+      run("sweep --coord knee_angle --from -90 --to 0 --step 30 --muscles RF,VASINT --csv");
+  ASSERT_EQ(sweep.status, 0) << sweep.err;
+  std::istringstream lines(sweep.out);
+  std::string header, row;
+  std::getline(lines, header);
+  EXPECT_EQ(header, "knee_angle (deg),RF (N m),VASINT (N m)");
+  std::vector<std::string> rows;
+  while (std::getline(lines, row)) rows.push_back(row);
+  ASSERT_EQ(rows.size(), 4u);  // -90, -60, -30, 0
+  EXPECT_EQ(rows[2].substr(0, 4), "-30,");
+  const double rf_at_minus_30 = std::stod(rows[2].substr(4, rows[2].find(',', 4) - 4));
+  const CommandResult eval = run("eval --pose knee_angle=-30 --json");
+  ASSERT_EQ(eval.status, 0) << eval.err;
+  const auto json = nlohmann::json::parse(eval.out);
+  EXPECT_NEAR(rf_at_minus_30, json["muscles"][27]["moments"]["knee_angle"].template get<double>(),
+              1e-9);
+}
+
+TEST_F(Cli, SweepOfAGroupSumsItsMembersInItsDirection) {
+  const CommandResult r =
+      run("sweep --coord hip_flexion --from -10 --to 120 --step 10 --group hip_ext --sum");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.substr(0, r.out.find('\n')), "hip_flexion (deg)\thip_ext moment (N m)");
+  // Extension is negative hip flexion: the summed extension moments are negative.
+  std::istringstream lines(r.out);
+  std::string row;
+  std::getline(lines, row);
+  int rows = 0;
+  while (std::getline(lines, row)) {
+    ++rows;
+    EXPECT_LT(std::stod(row.substr(row.find('\t') + 1)), 0.0) << row;
+  }
+  EXPECT_EQ(rows, 14);
+}
+
+TEST_F(Cli, EvalAndSweepRejectBadArguments) {
+  struct Case {
+    const char* arguments;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"eval --pose knee_angle=-130", "outside its range"},
+      {"eval --pose kneeangle=-30", "unknown coordinate 'kneeangle'"},
+      {"eval --pose knee_angle=abc", "not a finite number"},
+      {"eval --pose knee_angle", "not NAME=VALUE"},
+      {"sweep --coord knee_angle --from 0 --to -90 --step 1 --muscles RF", "backwards"},
+      {"sweep --coord knee_angle --from -90 --to 0 --step 0 --muscles RF", "step"},
+      {"sweep --coord knee_angle --from -90 --to 0 --step 1 --muscles XX", "unknown muscle 'XX'"},
+      {"sweep --coord knee_angle --from -90 --to 0 --step 1 --group nope", "unknown muscle group"},
+      {"sweep --coord knee_angle --from -90 --to 0 --step 1 --muscles RF --quantity speed",
+       "unknown quantity 'speed'"},
+      {"sweep --coord knee_angle --from -90 --to 0 --step 1", "--muscles or --group"},
+  };
+  for (const Case& c : cases) {
+    const CommandResult r = run(c.arguments);
+    EXPECT_EQ(r.status, 1) << c.arguments;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.arguments << "\n" << r.err;
+  }
 }
 
 }  // namespace

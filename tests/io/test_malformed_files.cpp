@@ -26,13 +26,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string malformed_dir() { return test::fixture_dir() + "/malformed"; }
+std::string malformed_dir() {
+  return test::fixture_dir() + "/malformed";
+}
 
 struct Case {
-  std::string load;      // "x.jnt", "base.jnt+x.msl" or "bone:x.asc"
-  std::string file;      // the file the error must name
+  std::string load;  // "x.jnt", "base.jnt+x.msl" or "bone:x.asc"
+  std::string file;  // the file the error must name
   int line = 0;
-  std::string message;   // a substring of the message
+  std::string message;  // a substring of the message
   int manifest_line = 0;
 };
 
@@ -46,7 +48,8 @@ std::vector<std::string> split_tabs(const std::string& text) {
   std::size_t begin = 0;
   for (;;) {
     const std::size_t tab = text.find('\t', begin);
-    fields.push_back(text.substr(begin, tab == std::string::npos ? std::string::npos : tab - begin));
+    fields.push_back(
+        text.substr(begin, tab == std::string::npos ? std::string::npos : tab - begin));
     if (tab == std::string::npos) return fields;
     begin = tab + 1;
   }
@@ -86,8 +89,8 @@ const Manifest& manifest() {
         continue;
       }
       if (fields.size() != 4) {
-        ADD_FAILURE() << "EXPECTED.txt:" << number << ": expected 4 tab-separated columns: "
-                      << line;
+        ADD_FAILURE() << "EXPECTED.txt:" << number
+                      << ": expected 4 tab-separated columns: " << line;
         continue;
       }
       Case c;
@@ -113,7 +116,8 @@ const Manifest& manifest() {
 }
 
 bool ends_with(const std::string& text, const std::string& tail) {
-  return text.size() >= tail.size() && text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
+  return text.size() >= tail.size() &&
+         text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
 }
 
 // Reads a case as the manifest says (paths relative to `folder`).
@@ -203,8 +207,8 @@ TEST(MalformedFiles, EachCaseGivesOneParseErrorAtTheRightLine) {
       continue;
     }
     EXPECT_TRUE(ends_with(outcome.where.file, c.file))
-        << c.load << ": the error names " << outcome.where.file << ", expected " << c.file
-        << "\n  " << outcome.what;
+        << c.load << ": the error names " << outcome.where.file << ", expected " << c.file << "\n  "
+        << outcome.what;
     EXPECT_EQ(outcome.where.line, c.line) << c.load << ": " << outcome.what;
     EXPECT_NE(outcome.message.find(c.message), std::string::npos)
         << c.load << ": the message lacks \"" << c.message << "\"\n  " << outcome.what;
@@ -359,8 +363,9 @@ void check_variants(const std::string& base_name, bool muscle_file) {
     });
     if (outcome.other == "nothing was thrown") continue;
     ++rejected;
-    ASSERT_TRUE(outcome.parse_error) << base_name << " variant " << v << ": " << outcome.other
-                                     << "\n" << variants[v];
+    ASSERT_TRUE(outcome.parse_error)
+        << base_name << " variant " << v << ": " << outcome.other << "\n"
+        << variants[v];
     EXPECT_EQ(outcome.where.file, path) << outcome.what << "\n" << variants[v];
     const int line_count = static_cast<int>(lines_of(variants[v]).size());
     EXPECT_GE(outcome.where.line, 0) << outcome.what;
@@ -370,10 +375,18 @@ void check_variants(const std::string& base_name, bool muscle_file) {
   EXPECT_GT(rejected, 0) << base_name;
 }
 
-TEST(MalformedFiles, VariantsOfTheLaterDialectJointFile) { check_variants("base.jnt", false); }
-TEST(MalformedFiles, VariantsOfThe1990JointFile) { check_variants("base_1990.jnt", false); }
-TEST(MalformedFiles, VariantsOfTheLaterDialectMuscleFile) { check_variants("base.msl", true); }
-TEST(MalformedFiles, VariantsOfThe1990MuscleFile) { check_variants("base_1990.msl", true); }
+TEST(MalformedFiles, VariantsOfTheLaterDialectJointFile) {
+  check_variants("base.jnt", false);
+}
+TEST(MalformedFiles, VariantsOfThe1990JointFile) {
+  check_variants("base_1990.jnt", false);
+}
+TEST(MalformedFiles, VariantsOfTheLaterDialectMuscleFile) {
+  check_variants("base.msl", true);
+}
+TEST(MalformedFiles, VariantsOfThe1990MuscleFile) {
+  check_variants("base_1990.msl", true);
+}
 
 }  // namespace
 }  // namespace reconsim

@@ -388,16 +388,17 @@ TEST(ScalarFunctionProblems, ConstructorThrowsWithMessage) {
 // Scaling and editing
 
 TEST(ScalarFunctionScale, EqualsOriginalAtScaledArgument) {
-  const double degrees_to_radians = M_PI / 180.0;
+  const double degrees_to_radians = std::acos(-1.0) / 180.0;
   for (FunctionKind kind :
        {FunctionKind::NaturalCubicSpline, FunctionKind::Linear, FunctionKind::Step}) {
     const ScalarFunction original(kind, kKneeX, kKneeY);
     ScalarFunction scaled = original;
     scaled.scale(degrees_to_radians, 1000.0);  // degrees -> radians, m -> mm
-    for (double t : samples(-150 * degrees_to_radians, 30 * degrees_to_radians, 233)) {
+    // 236 samples: the spacing (180/235 degrees) puts no sample on a knot, where Step could
+    // round to either side.
+    for (double t : samples(-150 * degrees_to_radians, 30 * degrees_to_radians, 236)) {
       const double expected = original.value(t / degrees_to_radians) * 1000.0;
       EXPECT_NEAR(scaled.value(t), expected, 1e-12) << to_string(kind) << " " << t;
-      // Step values are exact unless a sample sits on a knot; none of these does.
     }
   }
   ScalarFunction f = knee_spline();
@@ -467,6 +468,20 @@ TEST(ScalarFunctionEdit, SetPointsCanChangeSizeAndEqualityUsesKind) {
   EXPECT_EQ(f, ScalarFunction(FunctionKind::NaturalCubicSpline, {0.0, 1.0}, {0.0, 1.0}));
   EXPECT_THROW(f.set_points({0.0, 1.0}, {0.0}), std::invalid_argument);
   EXPECT_EQ(f.size(), 2u);
+}
+
+
+TEST(ScalarFunctionValueAndDerivative, EqualsValueAndDerivativeEverywhere) {
+  for (FunctionKind kind : {FunctionKind::NaturalCubicSpline, FunctionKind::Linear,
+                            FunctionKind::Step}) {
+    const ScalarFunction f(kind, {-2.0, -1.0, 0.5, 1.0, 3.0}, {1.0, -0.5, 0.25, 2.0, 1.5});
+    for (double x = -4.0; x <= 5.0; x += 0.0625) {
+      double slope = -1.0;
+      const double value = f.value_and_derivative(x, slope);
+      EXPECT_EQ(value, f.value(x)) << to_string(kind) << " x=" << x;
+      EXPECT_EQ(slope, f.derivative(x)) << to_string(kind) << " x=" << x;
+    }
+  }
 }
 
 }  // namespace

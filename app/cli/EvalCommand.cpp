@@ -1,0 +1,124 @@
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli/Commands.h"
+#include "cli/ModelArguments.h"
+#include "cli/ResourcePaths.h"
+#include "io/ModelReader.h"
+#include "model/Evaluation.h"
+#include "model/Units.h"
+
+namespace reconsim {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json pose_json(const Model& model, const State& state) {
+  Json pose;
+  for (std::size_t c = 0; c < model.coordinates.size(); ++c) {
+    pose[model.coordinates[c].name] = coordinate_to_user(model.coordinates[c], state.q[c]);
+  }
+  return pose;
+}
+
+Json evaluation_json(const Model& model, const State& state) {
+  Json json;
+  json["units"] = {{"length", "m"}, {"force", "N"}, {"moment", "N m"}, {"angle", "deg"}};
+  json["pose"] = pose_json(model, state);
+  json["muscles"] = Json::array();
+  for (int m = 0; m < static_cast<int>(model.muscles.size()); ++m) {
+    const MuscleTendonEquilibrium& e = state.muscles[m];
+    Json arms, moments;
+    for (int c = 0; c < static_cast<int>(model.coordinates.size()); ++c) {
+      arms[model.coordinates[c].name] = state.moment_arm(m, c);
+      moments[model.coordinates[c].name] = muscle_moment(state, m, c);
+    }
+    json["muscles"].push_back({{"name", model.muscles[m].name},
+                               {"muscle_tendon_length", e.muscle_tendon_length},
+                               {"fiber_length", e.fiber_length},
+                               {"normalized_fiber_length", e.normalized_fiber_length},
+                               {"pennation_angle_deg", radians_to_degrees(e.pennation_angle)},
+                               {"tendon_length", e.tendon_length},
+                               {"tendon_stretch", e.tendon_stretch},
+                               {"tendon_strain", e.tendon_strain},
+                               {"tendon_force", e.tendon_force},
+                               {"active_force", e.active_tendon_force()},
+                               {"passive_force", e.passive_tendon_force()},
+                               {"slack", e.slack},
+                               {"moment_arms", arms},
+                               {"moments", moments}});
+  }
+  return json;
+}
+
+void print_evaluation(const Model& model, const State& state, std::ostream& out) {
+  out << "Pose:";
+  for (std::size_t c = 0; c < model.coordinates.size(); ++c) {
+    const Coordinate& coordinate = model.coordinates[c];
+    out << " " << coordinate.name << "=" << coordinate_to_user(coordinate, state.q[c]) << " "
+        << coordinate_unit(coordinate);
+  }
+  out << "\n\n" << std::left << std::setw(10) << "muscle" << std::right;
+  for (const char* h : {"l_MT (m)", "l_M (m)", "l_M/l0M", "strain", "F_T (N)", "active (N)",
+                        "passive (N)"}) {
+    out << std::setw(12) << h;
+  }
+  out << "  moments (N m)\n" << std::fixed;
+  for (int m = 0; m < static_cast<int>(model.muscles.size()); ++m) {
+    const MuscleTendonEquilibrium& e = state.muscles[m];
+    out << std::left << std::setw(10) << model.muscles[m].name << std::right
+        << std::setprecision(4) << std::setw(12) << e.muscle_tendon_length << std::setw(12)
+        << e.fiber_length << std::setw(12) << e.normalized_fiber_length << std::setw(12)
+        << e.tendon_strain << std::setprecision(1) << std::setw(12) << e.tendon_force
+        << std::setw(12) << e.active_tendon_force() << std::setw(12) << e.passive_tendon_force()
+        << " ";
+    for (int c = 0; c < static_cast<int>(model.coordinates.size()); ++c) {
+      if (state.moment_arm(m, c) == 0.0) continue;  // coordinates the muscle does not span
+      out << " " << model.coordinates[c].name << "=" << std::setprecision(2)
+          << muscle_moment(state, m, c);
+    }
+    out << "\n";
+  }
+  out << std::defaultfloat;
+}
+
+}  // namespace
+
+void add_eval_command(CLI::App& app, int& status) {
+  auto* command = app.add_subcommand(
+      "eval", "Every muscle's length, force, moment arms and moments at a pose "
+              "(full activation unless the model says otherwise)");
+  auto model_path = std::make_shared<std::string>();
+  auto muscle_file = std::make_shared<std::string>();
+  auto pose = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  command->add_option("MODEL", *model_path, "a .jnt file or a model folder (default: shipped)");
+  command->add_option("--muscle-file", *muscle_file, "the muscle file, if not beside the joint file");
+  command->add_option("--pose", *pose,
+                      "coordinate values, e.g. knee_angle=-30,ankle_angle=10 (degrees for "
+                      "rotational coordinates, metres for translational; others at defaults)");
+  command->add_flag("--json", *json, "print JSON instead of text");
+  command->callback([=, &status] {
+    try {
+      const LoadedModel loaded =
+          load_model(model_path->empty() ? default_model_path() : *model_path, *muscle_file);
+      for (const std::string& warning : loaded.warnings) std::cerr << warning << "\n";
+      State state(loaded.model);
+      apply_pose(loaded.model, *pose, state);
+      evaluate_pose(loaded.model, state);
+      if (*json) {
+        std::cout << evaluation_json(loaded.model, state).dump(2) << "\n";
+      } else {
+        print_evaluation(loaded.model, state, std::cout);
+      }
+      status = 0;
+    } catch (const std::exception& error) {
+      print_error(error);
+      status = 1;
+    }
+  });
+}
+
+}  // namespace reconsim

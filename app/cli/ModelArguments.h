@@ -1,0 +1,29 @@
+// Command-line arguments shared by the commands that evaluate a model.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "model/Model.h"
+#include "model/State.h"
+
+namespace reconsim {
+
+// A coordinate value as users type it: degrees for rotational coordinates,
+// metres for translational ones.
+double coordinate_from_user(const Coordinate& c, double value);
+double coordinate_to_user(const Coordinate& c, double si);
+const char* coordinate_unit(const Coordinate& c);  // "deg" or "m"
+
+// "knee_angle=-30,ankle_angle=10" onto `state` (degrees for rotational coordinates).
+// Throws std::invalid_argument naming the bad part (unknown coordinate, not a number,
+// outside the coordinate's range).
+void apply_pose(const Model& model, const std::string& pose, State& state);
+
+// "SOL,MEDGAS" into muscle indices; throws std::invalid_argument for unknown names.
+std::vector<int> parse_muscle_list(const Model& model, const std::string& list);
+
+int require_coordinate(const Model& model, const std::string& name);
+int require_group(const Model& model, const std::string& name);
+
+}  // namespace reconsim

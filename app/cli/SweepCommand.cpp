@@ -1,0 +1,127 @@
+#include <cstdio>
+#include <iostream>
+
+#include "cli/Commands.h"
+#include "cli/ModelArguments.h"
+#include "cli/ResourcePaths.h"
+#include "io/ModelReader.h"
+#include "io/NumberFormat.h"
+#include "model/Sweep.h"
+
+namespace reconsim {
+
+namespace {
+
+std::string quantity_names() {
+  std::string names;
+  for (Quantity q : all_quantities()) names += (names.empty() ? "" : ", ") + std::string(to_string(q));
+  return names;
+}
+
+const char* quantity_unit(Quantity q) {
+  switch (q) {
+    case Quantity::NormalizedFiberLength:
+    case Quantity::TendonStrain: return "1";
+    case Quantity::TendonForce:
+    case Quantity::ActiveForce:
+    case Quantity::PassiveForce: return "N";
+    case Quantity::Moment:
+    case Quantity::ActiveMoment: return "N m";
+    default: return "m";
+  }
+}
+
+}  // namespace
+
+void add_sweep_command(CLI::App& app, int& status) {
+  auto* command = app.add_subcommand(
+      "sweep", "A quantity of muscles or a group over one coordinate's range, the others held");
+  struct Options {
+    std::string model_path, muscle_file, coordinate, quantity = "moment", muscles, group, pose;
+    std::string moment_coordinate;
+    double from = 0, to = 0, step = 1;
+    bool sum = false, csv = false;
+  };
+  auto o = std::make_shared<Options>();
+  command->add_option("MODEL", o->model_path, "a .jnt file or a model folder (default: shipped)");
+  command->add_option("--muscle-file", o->muscle_file, "the muscle file, if not beside the joint file");
+  command->add_option("--coord", o->coordinate, "the coordinate to sweep")->required();
+  command->add_option("--from", o->from, "start (degrees, or metres for a translation)")->required();
+  command->add_option("--to", o->to, "end (degrees, or metres)")->required();
+  command->add_option("--step", o->step, "step (degrees, or metres)")->required();
+  command->add_option("--quantity", o->quantity, "one of: " + quantity_names());
+  auto* muscles = command->add_option("--muscles", o->muscles, "muscle names, comma-separated");
+  auto* group = command->add_option("--group", o->group, "a muscle group (its members)");
+  muscles->excludes(group);
+  command->add_option("--moment-coord", o->moment_coordinate,
+                      "the coordinate of moment arms and moments (default: --coord)");
+  command->add_option("--pose", o->pose, "the other coordinates, e.g. knee_angle=-90");
+  command->add_flag("--sum", o->sum,
+                    "one summed curve; for a group's moment, only the members whose moment has "
+                    "the group's direction (e.g. extension for hip_ext)");
+  command->add_flag("--csv", o->csv, "CSV (the default output is a plain table)");
+  command->callback([o, &status] {
+    try {
+      const LoadedModel loaded = load_model(
+          o->model_path.empty() ? default_model_path() : o->model_path, o->muscle_file);
+      for (const std::string& warning : loaded.warnings) std::cerr << warning << "\n";
+      const Model& model = loaded.model;
+      SweepRequest request;
+      request.coordinate = require_coordinate(model, o->coordinate);
+      const Coordinate& swept = model.coordinates[request.coordinate];
+      request.from = coordinate_from_user(swept, o->from);
+      request.to = coordinate_from_user(swept, o->to);
+      request.step = coordinate_from_user(swept, o->step);
+      const auto quantity = parse_quantity(o->quantity);
+      if (!quantity) {
+        throw std::invalid_argument("unknown quantity '" + o->quantity + "'; use one of " +
+                                    quantity_names());
+      }
+      request.quantity = *quantity;
+      if (!o->moment_coordinate.empty()) {
+        request.moment_coordinate = require_coordinate(model, o->moment_coordinate);
+      }
+      if (!o->group.empty()) {
+        request.muscles = model.groups[require_group(model, o->group)].muscles;
+        int coordinate = -1, sign = 0;
+        if (o->sum && group_direction(model, o->group, coordinate, sign)) {
+          request.direction = sign;
+          if (o->moment_coordinate.empty()) request.moment_coordinate = coordinate;
+        }
+      } else if (!o->muscles.empty()) {
+        request.muscles = parse_muscle_list(model, o->muscles);
+      } else {
+        throw std::invalid_argument("name the muscles with --muscles or --group");
+      }
+      request.sum = o->sum;
+      State pose(model);
+      apply_pose(model, o->pose, pose);
+      const SweepResult result = sweep(model, pose, request);
+
+      const char* separator = o->csv ? "," : "\t";
+      std::cout << swept.name << " (" << coordinate_unit(swept) << ")";
+      const std::string unit = std::string(" (") + quantity_unit(request.quantity) + ")";
+      if (request.sum) {
+        std::cout << separator << (o->group.empty() ? "sum" : o->group) << " " << o->quantity
+                  << unit;
+      } else {
+        for (int m : request.muscles) std::cout << separator << model.muscles[m].name << unit;
+      }
+      std::cout << "\n";
+      for (std::size_t i = 0; i < result.x.size(); ++i) {
+        // 12 digits: the sample points are exact in radians, not in degrees.
+        char x[32];
+        std::snprintf(x, sizeof x, "%.12g", coordinate_to_user(swept, result.x[i]));
+        std::cout << x;
+        for (const auto& curve : result.curves) std::cout << separator << format_number(curve[i]);
+        std::cout << "\n";
+      }
+      status = 0;
+    } catch (const std::exception& error) {
+      print_error(error);
+      status = 1;
+    }
+  });
+}
+
+}  // namespace reconsim

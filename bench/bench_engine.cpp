@@ -1,0 +1,71 @@
+// bench_engine: evaluating the shipped 1990 lower-limb model, on one core.
+//   BM_FullPose           kinematics, all 44 muscles' lengths, moment arms about all 7
+//                         coordinates and equilibrium forces            (target < 10 us)
+//   BM_SweepTotalMoment   200 points of the total moment of all muscles about the knee
+//                                                                        (target < 2 ms)
+#include <benchmark/benchmark.h>
+
+#include <numeric>
+#include <random>
+
+#include "io/ModelReader.h"
+#include "model/Evaluation.h"
+#include "model/Sweep.h"
+#include "model/Units.h"
+
+namespace {
+
+const reconsim::Model& model() {
+  static const reconsim::Model m =
+      reconsim::load_model(std::string(RECONSIM_SOURCE_DIR) + "/resources/models/lower_limb_1990")
+          .model;
+  return m;
+}
+
+// Poses spread over every coordinate's range, so the solver and the spline
+// look-ups see varied input.
+std::vector<std::vector<double>> random_poses(std::size_t count) {
+  std::mt19937 random(1990);
+  std::vector<std::vector<double>> poses(count);
+  for (auto& q : poses) {
+    for (const reconsim::Coordinate& c : model().coordinates) {
+      q.push_back(std::uniform_real_distribution<double>(c.range_min, c.range_max)(random));
+    }
+  }
+  return poses;
+}
+
+void BM_FullPose(benchmark::State& bench) {
+  const auto poses = random_poses(256);
+  reconsim::State state(model());
+  reconsim::evaluate_pose(model(), state);
+  std::size_t i = 0;
+  for (auto _ : bench) {
+    state.q = poses[i++ & 255];  // same size: no allocation
+    reconsim::evaluate_pose(model(), state);
+    benchmark::DoNotOptimize(state.muscles.data());
+  }
+}
+BENCHMARK(BM_FullPose)->Unit(benchmark::kMicrosecond);
+
+void BM_SweepTotalMoment(benchmark::State& bench) {
+  reconsim::State pose(model());
+  reconsim::SweepRequest request;
+  request.coordinate = model().find_coordinate("knee_angle");
+  request.from = reconsim::degrees_to_radians(-90);
+  request.to = 0;
+  request.step = (request.to - request.from) / 199;  // 200 points
+  request.quantity = reconsim::Quantity::Moment;
+  request.muscles.resize(model().muscles.size());
+  std::iota(request.muscles.begin(), request.muscles.end(), 0);
+  request.sum = true;
+  for (auto _ : bench) {
+    const reconsim::SweepResult result = reconsim::sweep(model(), pose, request);
+    benchmark::DoNotOptimize(result.curves[0].data());
+  }
+}
+BENCHMARK(BM_SweepTotalMoment)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
