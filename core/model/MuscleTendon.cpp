@@ -20,8 +20,13 @@ MuscleTendonParameters MuscleTendonParameters::of(const Model& model, int muscle
 
 namespace {
 
-double curve_value(const ScalarFunction* f, double x) { return f ? f->value(x) : 0.0; }
-double curve_slope(const ScalarFunction* f, double x) { return f ? f->derivative(x) : 0.0; }
+// Fibers and tendons only pull: where a curve's spline dips below zero (between
+// far-apart knots, or extrapolated past its last knot) the force is zero, as
+// SIMM's Delp 1990 muscle clamps active and passive forces at zero.
+double curve_value(const ScalarFunction* f, double x) { return f ? std::max(f->value(x), 0.0) : 0.0; }
+double curve_slope(const ScalarFunction* f, double x) {
+  return f && f->value(x) >= 0.0 ? f->derivative(x) : 0.0;
+}
 
 // Everything about the fibers at one fiber length lM, with the thickness
 // w = l0M sin(alpha0) held constant.
@@ -87,12 +92,29 @@ class Solver {
 
     Fibers f_low = fibers(low), f_high = fibers(high);
     if (residual(f_high) >= 0) return result(f_high, false, 0);  // no fiber force at slack
-    if (residual(f_low) <= 0) return result(f_low, false, 0);
+    double a = low, b = high;  // residual(a) > 0 > residual(b)
+    if (residual(f_low) <= 0) {
+      // The tendon carries nothing even at full pennation: its curve falls back to
+      // zero at large strains (a spline overshooting between far-apart knots, as
+      // SOLSTIF's does). Bracket the root nearest slack instead, stretching the
+      // tendon from slack in doubling strains.
+      bool bracketed = false;
+      for (double strain = 1e-9; strain < (lmt_ - ls) / ls; strain *= 2.0) {
+        const double projected = lmt_ - ls * (1.0 + strain);
+        const double x = std::sqrt(projected * projected + width_ * width_);
+        if (residual(fibers(x)) > 0) {
+          a = x;
+          bracketed = true;
+          break;
+        }
+        b = x;
+      }
+      if (!bracketed) return result(f_low, false, 0);
+    }
 
     // The dissertation's guess: the tendon stretched about as much as at F0M.
     const double guess_projected = std::max(lmt_ - ls * 1.02, 0.0);
-    double x = std::clamp(std::sqrt(guess_projected * guess_projected + width_ * width_), low, high);
-    double a = low, b = high;  // residual(a) > 0 > residual(b)
+    double x = std::clamp(std::sqrt(guess_projected * guess_projected + width_ * width_), a, b);
     double step = b - a, previous_step = step;
     Fibers f = fibers(x);
     double r = residual(f);
