@@ -83,7 +83,7 @@ class JointFileParser {
   Model& model() { return result_.model; }
 
   void parse_top_level() {
-    const Token keyword = ts_.next("a keyword");
+    const Token& keyword = ts_.next("a keyword");
     const std::string& k = keyword.text;
     if (k == "name") {
       model().name = required_rest_of_line(keyword, "a model name");
@@ -130,7 +130,7 @@ class JointFileParser {
     if (!ts_.same_line(keyword)) {
       ts_.fail(keyword.where, std::string("'") + keyword.text + "' needs " + what);
     }
-    const Token name = ts_.next(what);
+    const Token& name = ts_.next(what);
     if (name.text == "(" || name.text == ")" || name.text == "," ||
         name.text.rfind("end", 0) == 0 || name.text.rfind("begin", 0) == 0) {
       ts_.fail(name.where, std::string("'") + keyword.text + "' needs " + what + ", found '" +
@@ -156,13 +156,13 @@ class JointFileParser {
     Segment segment;
     segment.name = name.text;
     for (;;) {
-      const Token t = ts_.next("'endsegment'");
+      const Token& t = ts_.next("'endsegment'");
       if (t.text == "endsegment") break;
       if (t.text == "bone") {
         segment.bone_files.push_back(ts_.next("a bone file name").text);
       } else if (t.text == "beginfiles") {
         while (!ts_.accept("endfiles")) {
-          const Token file = ts_.next("'endfiles'");
+          const Token& file = ts_.next("'endfiles'");
           if (file.text == "endsegment" || file.text.rfind("begin", 0) == 0) {
             ts_.fail(file.where, "'" + file.text + "' inside the bone files of segment " +
                                      segment.name + ": 'endfiles' is missing");
@@ -174,7 +174,7 @@ class JointFileParser {
       } else if (t.text == "filenames:" || t.text == "filenames") {
         // 1990: `files: N` then `filenames: a b ...` with N names.
         for (int i = 0; i < declared_file_count_; ++i) {
-          const Token file = ts_.next("a bone file name");
+          const Token& file = ts_.next("a bone file name");
           if (file.text == "endsegment" || file.text.rfind("begin", 0) == 0) {
             ts_.fail(t.where, "'files: " + std::to_string(declared_file_count_) + "' declares " +
                                   std::to_string(declared_file_count_) + " bone files but '" +
@@ -205,7 +205,7 @@ class JointFileParser {
   }
 
   bool parse_yes_no(const char* what) {
-    const Token t = ts_.next(what);
+    const Token& t = ts_.next(what);
     if (t.text == "yes" || t.text == "true" || t.text == "1") return true;
     if (t.text == "no" || t.text == "false" || t.text == "0") return false;
     ts_.fail(t.where, std::string("expected yes or no for ") + what + ", found '" + t.text + "'");
@@ -219,7 +219,7 @@ class JointFileParser {
     RawCoordinate raw;
     raw.where = name.where;
     for (;;) {
-      const Token t = ts_.next("the end of the coordinate block");
+      const Token& t = ts_.next("the end of the coordinate block");
       if (is_coordinate_end(t.text)) break;
       if (t.text == "range") {
         double a = ts_.next_number("the range's first value");
@@ -275,9 +275,9 @@ class JointFileParser {
     if (ts_.next_is("(")) {
       // 1990: beginjoint (PARENT,CHILD), the name follows in a `name` line.
       ts_.expect("(");
-      const Token parent = ts_.next("the parent segment");
+      const Token& parent = ts_.next("the parent segment");
       ts_.expect(",");
-      const Token child = ts_.next("the child segment");
+      const Token& child = ts_.next("the child segment");
       ts_.expect(")");
       pending.parent = {parent.text, parent.where};
       pending.child = {child.text, child.where};
@@ -291,7 +291,7 @@ class JointFileParser {
     std::array<bool, 3> axis_seen{};
     bool order_seen = false;
     for (;;) {
-      const Token t = ts_.next("'endjoint'");
+      const Token& t = ts_.next("'endjoint'");
       if (is_joint_block_end(t.text)) break;
       if (t.text == "name") {
         name_token = ts_.next("a joint name");
@@ -301,12 +301,12 @@ class JointFileParser {
         if (!ts_.same_line(t)) {
           ts_.fail(t.where, "'segments' needs the parent and the child segment");
         }
-        const Token parent = ts_.next("the parent segment");
+        const Token& parent = ts_.next("the parent segment");
         if (!ts_.same_line(t)) {
           ts_.fail(t.where,
                    "'segments' needs the parent and the child segment; found only " + parent.text);
         }
-        const Token child = ts_.next("the child segment");
+        const Token& child = ts_.next("the child segment");
         pending.parent = {parent.text, parent.where};
         pending.child = {child.text, child.where};
         has_segments = true;
@@ -356,7 +356,7 @@ class JointFileParser {
         ts_.fail(keyword.where,
                  "order needs 4 steps, a permutation of t r1 r2 r3; found " + std::to_string(i));
       }
-      const Token step = ts_.next("a step of the order (t, r1, r2 or r3)");
+      const Token& step = ts_.next("a step of the order (t, r1, r2 or r3)");
       JointStep s;
       if (step.text == "t") s = JointStep::Translation;
       else if (step.text == "r1") s = JointStep::Rotation1;
@@ -406,13 +406,13 @@ class JointFileParser {
         ts_.fail(keyword.where,
                  keyword.text + " needs 'constant VALUE' or 'function fN(coordinate)'");
       }
-      const Token kind = ts_.next("'constant' or 'function'");
+      const Token& kind = ts_.next("'constant' or 'function'");
       if (kind.text == "constant") {
         target.terms.push_back(DofTerm::make_constant(ts_.next_number("the constant")));
       } else if (kind.text == "function") {
-        const Token function = ts_.next("a function name");
+        const Token& function = ts_.next("a function name");
         ts_.expect("(");
-        const Token coordinate = ts_.next("a coordinate name");
+        const Token& coordinate = ts_.next("a coordinate name");
         ts_.expect(")");
         target.terms.push_back(DofTerm::make_function(-1, -1));
         pending_terms_.push_back({joint_index, dof, target.terms.size() - 1,
@@ -431,10 +431,11 @@ class JointFileParser {
     const Token name = block_name(keyword, "a function name");
     check_unique(function_names_, name, "function");
     const std::string end = "end" + keyword.text.substr(5);
+    const std::string expected_end = "'" + end + "'";
     std::vector<double> x, y;
     std::vector<SourceLocation> where;
     for (;;) {
-      const Token& t = ts_.peek(("'" + end + "'").c_str());
+      const Token& t = ts_.peek(expected_end.c_str());
       if (t.text == end) {
         ts_.next("");
         break;

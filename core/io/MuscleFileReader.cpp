@@ -62,8 +62,9 @@ class MuscleFileParser {
 
   // Parses into copies, so that an error leaves the caller's model untouched.
   void parse(std::optional<Muscle>& default_muscle, std::vector<Muscle>& muscles) {
+    muscles.reserve(ts_.count("beginmuscle"));
     while (!ts_.at_end()) {
-      const Token keyword = ts_.next("a keyword");
+      const Token& keyword = ts_.next("a keyword");
       if (keyword.text == "beginmuscle") {
         parse_muscle(keyword, default_muscle, muscles);
       } else if (keyword.text.rfind("end", 0) == 0) {
@@ -80,7 +81,7 @@ class MuscleFileParser {
   void parse_muscle(const Token& keyword, std::optional<Muscle>& default_muscle,
                     std::vector<Muscle>& muscles) {
     if (!ts_.same_line(keyword)) ts_.fail(keyword.where, "'beginmuscle' needs a muscle name");
-    const Token name = ts_.next("a muscle name");
+    const Token& name = ts_.next("a muscle name");
     if (name.text.rfind("begin", 0) == 0 || name.text.rfind("end", 0) == 0 || name.text == "(") {
       ts_.fail(name.where, "'beginmuscle' needs a muscle name, found '" + name.text + "'");
     }
@@ -98,7 +99,7 @@ class MuscleFileParser {
     muscle.name = name.text;
     std::map<std::string, SourceLocation> seen;  // what this block has set already
     for (;;) {
-      const Token t = ts_.next("'endmuscle'");
+      const Token& t = ts_.next("'endmuscle'");
       if (t.text == "endmuscle") break;
       if (t.text == "beginpoints") {
         once(seen, t, "the path");
@@ -195,8 +196,9 @@ class MuscleFileParser {
                              const std::string& muscle) {
     std::vector<double> x, y;
     std::vector<SourceLocation> where;
+    const std::string expected_end = std::string("'") + block.end + "'";
     while (!ts_.accept(block.end)) {
-      const Token& t = ts_.peek((std::string("'") + block.end + "'").c_str());
+      const Token& t = ts_.peek(expected_end.c_str());
       if (t.text != "(") {
         ts_.fail(t.where, std::string("expected a point '(x, y)' or '") + block.end +
                               "' in muscle " + muscle + ", found '" + t.text + "'");
@@ -217,7 +219,7 @@ class MuscleFileParser {
 
   void parse_groups(Muscle& muscle) {
     for (;;) {
-      const Token t = ts_.next("'endgroups'");
+      const Token& t = ts_.next("'endgroups'");
       if (t.text == "endgroups") return;
       // A muscle's keyword is no group name: the list ran on past a missing endgroups.
       if (t.text.rfind("begin", 0) == 0 || t.text == "endmuscle" || t.text == "endpoints" ||
@@ -250,14 +252,14 @@ class MuscleFileParser {
       const Token keyword = ts_.peek("'segment'");
       ts_.expect("segment");
       if (!ts_.same_line(keyword)) ts_.fail(keyword.where, "'segment' needs a segment name");
-      const Token segment = ts_.next("a segment name");
+      const Token& segment = ts_.next("a segment name");
       point.segment = model_.find_segment(segment.text);
       if (point.segment < 0) ts_.fail(segment.where, "unknown segment '" + segment.text + "'");
       for (;;) {
         if (ts_.accept("range")) {
           point.ranges.push_back(parse_range());
         } else if (ts_.next_is("ranges")) {
-          const Token ranges = ts_.next("");
+          const Token& ranges = ts_.next("");
           const int count = ts_.next_count("the number of ranges", 8);
           for (int i = 0; i < count; ++i) {
             // The next point (a number on another line) or endpoints where a coordinate
@@ -281,7 +283,7 @@ class MuscleFileParser {
   }
 
   CoordinateRange parse_range() {
-    const Token coordinate = ts_.next("a coordinate name");
+    const Token& coordinate = ts_.next("a coordinate name");
     CoordinateRange range;
     range.coordinate = model_.find_coordinate(coordinate.text);
     if (range.coordinate < 0) {

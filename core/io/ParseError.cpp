@@ -3,7 +3,7 @@
 namespace reconsim {
 
 std::string SourceLocation::to_string() const {
-  std::string text = file.empty() ? std::string("<input>") : file;
+  std::string text = file.empty() ? std::string("<input>") : file.str();
   if (line > 0) {
     text += ":" + std::to_string(line);
     if (column > 0) text += ":" + std::to_string(column);

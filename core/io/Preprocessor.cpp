@@ -351,9 +351,10 @@ struct Conditional {
 struct FileContext {
   std::string name;
   std::vector<Conditional> conditionals;
+  FileName shared_name{name};  // one copy of the name for all of the file's tokens
 
   bool active() const { return conditionals.empty() || conditionals.back().active; }
-  SourceLocation at(Pos p) const { return {name, p.line, p.column}; }
+  SourceLocation at(Pos p) const { return {shared_name, p.line, p.column}; }
 };
 
 class Run {

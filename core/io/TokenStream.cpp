@@ -8,6 +8,12 @@ namespace reconsim {
 TokenStream::TokenStream(std::vector<Token> tokens, std::string file_name)
     : tokens_(std::move(tokens)), file_name_(std::move(file_name)) {}
 
+std::size_t TokenStream::count(const char* text) const {
+  std::size_t n = 0;
+  for (const Token& token : tokens_) n += token.text == text;
+  return n;
+}
+
 SourceLocation TokenStream::where() const {
   if (!at_end()) return tokens_[position_].where;
   if (!tokens_.empty()) {
@@ -27,7 +33,7 @@ const Token& TokenStream::peek(const char* expected) const {
   return tokens_[position_];
 }
 
-Token TokenStream::next(const char* expected) {
+const Token& TokenStream::next(const char* expected) {
   const Token& token = peek(expected);
   ++position_;
   return token;
@@ -40,7 +46,8 @@ bool TokenStream::accept(const char* text) {
 }
 
 void TokenStream::expect(const char* text) {
-  const Token& token = peek((std::string("'") + text + "'").c_str());
+  if (at_end()) fail(where(), std::string("unexpected end of file, expected '") + text + "'");
+  const Token& token = tokens_[position_];
   if (token.text != text) {
     fail(token.where, std::string("expected '") + text + "', found '" + token.text + "'");
   }

@@ -15,10 +15,13 @@ class TokenStream {
   TokenStream(std::vector<Token> tokens, std::string file_name);
 
   bool at_end() const { return position_ >= tokens_.size(); }
+  // How many tokens are `text`: lets readers reserve room for what a file defines.
+  std::size_t count(const char* text) const;
   // The next token; at the end of the input an error saying what was expected.
   const Token& peek(const char* expected) const;
   bool next_is(const char* text) const { return !at_end() && tokens_[position_].text == text; }
-  Token next(const char* expected);
+  // The returned reference stays valid for the stream's lifetime.
+  const Token& next(const char* expected);
   // Consumes the next token if it is `text`.
   bool accept(const char* text);
   void expect(const char* text);

@@ -149,7 +149,9 @@ class Solver {
     e.muscle_tendon_length = lmt_;
     e.fiber_length = f.length;
     e.normalized_fiber_length = f.length / p_.optimal_fiber_length;
-    e.pennation_angle = std::acos(std::clamp(f.cos_alpha, -1.0, 1.0));
+    // From the thickness and the projection, not acos(cos alpha), which loses the
+    // angle's digits when it is small (long fibers).
+    e.pennation_angle = std::atan2(width_, f.projected);
     e.slack = slack;
     e.iterations = iterations;
     if (slack) {

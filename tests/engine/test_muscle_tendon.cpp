@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "engine/ShippedModel.h"
@@ -20,7 +22,16 @@ namespace {
 
 using test::lower_limb;
 
-double curve(const ScalarFunction* f, double x) { return f ? f->value(x) : 0.0; }
+std::string sci(double v) {
+  std::ostringstream out;
+  out.precision(6);
+  out << v;
+  return out.str();
+}
+
+// A curve's force: fibers and tendons only pull, so where a spline dips below zero
+// the force is zero (as SIMM's Delp 1990 muscle clamps it).
+double curve(const ScalarFunction* f, double x) { return f ? std::max(f->value(x), 0.0) : 0.0; }
 
 // Checks one equilibrium against the parameters' curves, computed here
 // independently of the solver. Returns false (with failures added) when it fails.
@@ -47,12 +58,14 @@ bool check_equilibrium(const MuscleTendonParameters& p, double lmt,
   expect(e.pennation_angle >= 0 && e.pennation_angle <= kPi / 2 + 1e-15,
          "pennation outside [0, 90] degrees");
   // Geometry: lMT = lT + lM cos(alpha), and constant thickness lM sin(alpha) = l0M sin(alpha0).
-  expect(std::abs(e.tendon_length + e.fiber_length * cos_alpha - lmt) <= 1e-12,
+  // 1e-12 m at the lengths of a body; relative to lMT at lengths far beyond.
+  const double geometry_tolerance = 1e-12 * std::max(1.0, lmt);
+  expect(std::abs(e.tendon_length + e.fiber_length * cos_alpha - lmt) <= geometry_tolerance,
          "lMT != lT + lM cos(alpha): off by " +
-             std::to_string(e.tendon_length + e.fiber_length * cos_alpha - lmt));
-  expect(std::abs(e.fiber_length * std::sin(e.pennation_angle) - width) <= 1e-12,
+             sci(e.tendon_length + e.fiber_length * cos_alpha - lmt) + " m");
+  expect(std::abs(e.fiber_length * std::sin(e.pennation_angle) - width) <= geometry_tolerance,
          "lM sin(alpha) != l0M sin(alpha0): off by " +
-             std::to_string(e.fiber_length * std::sin(e.pennation_angle) - width));
+             sci(e.fiber_length * std::sin(e.pennation_angle) - width) + " m");
   expect(std::abs(e.normalized_fiber_length * p.optimal_fiber_length - e.fiber_length) <=
              1e-15 * std::max(1.0, e.fiber_length) + 1e-16,
          "normalized fiber length is not lM / l0M");
@@ -85,11 +98,11 @@ bool check_equilibrium(const MuscleTendonParameters& p, double lmt,
     // Equilibrium (7): FT(strain) F0M = FM cos(alpha), the tendon's force taken
     // from the tendon curve at the strain the lengths give.
     const double tendon_side =
-        f0 * p.tendon_force_length->value((lmt - e.fiber_length * cos_alpha - p.tendon_slack_length) /
-                                          p.tendon_slack_length);
+        f0 * curve(p.tendon_force_length,
+                   (lmt - e.fiber_length * cos_alpha - p.tendon_slack_length) / p.tendon_slack_length);
     expect(std::abs(tendon_side - fiber_side) <= tolerance,
-           "not in equilibrium: tendon " + std::to_string(tendon_side) + " N, fibers " +
-               std::to_string(fiber_side) + " N");
+           "not in equilibrium: tendon " + sci(tendon_side) + " N, fibers " + sci(fiber_side) +
+               " N");
   } else {
     expect(e.tendon_length == p.tendon_slack_length, "a rigid tendon is not at its slack length");
   }
@@ -100,6 +113,8 @@ struct GridStatistics {
   long solves = 0;
   long iterations = 0;
   long failures = 0;
+  long iterated_solves = 0;  // those that needed the Newton iteration at all
+  long max_iterations = 0;
 };
 
 void solve_and_check(const Model& model, int m, const State& state, GridStatistics& stats,
@@ -109,6 +124,8 @@ void solve_and_check(const Model& model, int m, const State& state, GridStatisti
   const MuscleTendonEquilibrium e = solve_isometric(p, lmt);
   ++stats.solves;
   stats.iterations += e.iterations;
+  if (e.iterations > 0) ++stats.iterated_solves;
+  stats.max_iterations = std::max<long>(stats.max_iterations, e.iterations);
   if (stats.failures < 20 &&
       !check_equilibrium(p, lmt, e, std::string(where) + ", muscle " + model.muscles[m].name)) {
     ++stats.failures;
@@ -136,8 +153,14 @@ TEST(MuscleTendon, EveryMuscleIsInEquilibriumOverEachCoordinatesRange) {
   }
   EXPECT_EQ(stats.failures, 0);
   const double mean = static_cast<double>(stats.iterations) / stats.solves;
-  RecordProperty("mean_iterations", std::to_string(mean));
+  // Most solves iterate; the rest are slack or carry no fiber force at slack.
+  ASSERT_GT(stats.iterated_solves, stats.solves / 2);
+  const double mean_iterated = static_cast<double>(stats.iterations) / stats.iterated_solves;
+  RecordProperty("mean_iterations", sci(mean));
+  RecordProperty("mean_iterations_of_iterated_solves", sci(mean_iterated));
   EXPECT_LE(mean, 6.0) << "the dissertation's method converges in about four iterations";
+  EXPECT_LE(mean_iterated, 6.0);
+  EXPECT_LE(stats.max_iterations, 60);
 }
 
 TEST(MuscleTendon, EveryMuscleIsInEquilibriumAtCombinedPoses) {
@@ -229,21 +252,52 @@ TEST(MuscleTendon, ShorterThanTheTendonSlackLengthIsSlack) {
 
 TEST(MuscleTendon, FarBeyondTheCurvesStaysFiniteAndTheForceIsLarge) {
   MuscleTendonParameters p = soleus();
+  ASSERT_NE(p.passive_force_length, nullptr);
+  const double last_knot = p.passive_force_length->x().back();
   for (double a : {1.0, 0.0}) {
     p.activation = a;
-    for (double factor : {3.0, 10.0, 100.0, 1e4}) {
-      // Tendon strains and fiber lengths far past the curves' last knots.
-      const double lmt = factor * (p.tendon_slack_length + p.optimal_fiber_length);
+    // Fibers stretched past the passive curve's last knot (5 l0M): the passive
+    // force, near its plateau of 2 F0M, holds the tendon taut.
+    for (double fibers : {6.0, 8.0, 10.0}) {
+      const double lmt = p.tendon_slack_length + fibers * p.optimal_fiber_length;
       const MuscleTendonEquilibrium e = solve_isometric(p, lmt);
       EXPECT_FALSE(e.slack);
       check_equilibrium(p, lmt, e, "long lMT " + std::to_string(lmt));
-      EXPECT_GT(e.tendon_force, p.max_force) << lmt;
-      EXPECT_GT(e.normalized_fiber_length, 1.5) << lmt;
+      EXPECT_GT(e.normalized_fiber_length, last_knot) << lmt;
+      EXPECT_GT(e.tendon_force, 1.5 * p.max_force) << lmt;
+      EXPECT_GT(e.tendon_strain, 0.04) << lmt;
+    }
+    // Lengths no body reaches, where the curves' linear extrapolation has long
+    // left their knots: finite, in equilibrium, never a negative force.
+    for (double factor : {100.0, 1e4, 1e8}) {
+      const double lmt = factor * (p.tendon_slack_length + p.optimal_fiber_length);
+      const MuscleTendonEquilibrium e = solve_isometric(p, lmt);
+      check_equilibrium(p, lmt, e, "very long lMT " + std::to_string(lmt));
+      EXPECT_GE(e.tendon_force, 0.0) << lmt;
+      EXPECT_GE(e.passive_fiber_force, 0.0) << lmt;
+      EXPECT_GE(e.active_fiber_force, 0.0) << lmt;
     }
   }
   // Infinite or NaN lengths do not hang or crash.
   (void)solve_isometric(p, std::numeric_limits<double>::infinity());
   (void)solve_isometric(p, std::numeric_limits<double>::quiet_NaN());
+}
+
+TEST(MuscleTendon, ATendonCurveThatFallsBackToZeroStillFindsTheEquilibriumNearSlack) {
+  // SOLSTIF's tendon spline (Appendix A) overshoots below zero between its last
+  // two knots (strain 0.013 and 9.2): at full pennation the tendon carries
+  // nothing. The equilibrium is the one reached by stretching the tendon from
+  // slack, at a small strain on the curve's rising part.
+  const MuscleTendonParameters stiff = MuscleTendonParameters::of(lower_limb(), test::muscle("SOLSTIF"));
+  ASSERT_LT(stiff.tendon_force_length->value(0.5), 0.0) << "the curve is expected to overshoot";
+  for (int i = 0; i <= 40; ++i) {
+    const double lmt = stiff.tendon_slack_length + stiff.optimal_fiber_length * (0.5 + 1.0 * i / 40);
+    const MuscleTendonEquilibrium e = solve_isometric(stiff, lmt);
+    check_equilibrium(stiff, lmt, e, "SOLSTIF lMT " + std::to_string(lmt));
+    EXPECT_GT(e.tendon_force, 0.3 * stiff.max_force) << lmt;
+    EXPECT_GT(e.tendon_strain, 0.0) << lmt;
+    EXPECT_LT(e.tendon_strain, 0.013) << lmt;
+  }
 }
 
 TEST(MuscleTendon, ZeroActivationLeavesOnlyThePassiveForce) {
