@@ -94,7 +94,9 @@ class JointFileParser {
     } else if (k == "bone_path") {
       model().bone_path = ts_.next("a folder").text;
     } else if (k == "muscle_file") {
-      result_.muscle_file = ts_.next("a muscle file name").text;
+      const Token& file = ts_.next("a muscle file name");
+      result_.muscle_file = file.text;
+      result_.muscle_file_where = file.where;
     } else if (k == "beginsegment") {
       parse_segment(keyword);
     } else if (k == "begingencoord" || k == "begincoordinate" || k == "begincoord") {

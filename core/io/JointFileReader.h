@@ -20,6 +20,7 @@ struct JointFileResult {
   Model model;  // segments, coordinates, joints and functions (no muscles yet)
   Dialect dialect = Dialect::Simm;
   std::string muscle_file;  // as named by `muscle_file`, if the file names one
+  SourceLocation muscle_file_where;  // where it is named
   std::vector<std::string> warnings;
 };
 

@@ -44,23 +44,6 @@ std::string find_bone_file(const std::string& model_folder, const std::string& b
   return {};
 }
 
-namespace {
-
-// Where the joint file names its muscle file (the word after the last `muscle_file`),
-// for an error about that file; found again only on that error's path.
-SourceLocation muscle_file_reference(const std::string& joint_file, const ReadOptions& options) {
-  PreprocessorOptions pre;
-  pre.include_paths = options.include_paths;
-  const std::vector<Token> tokens = Preprocessor(pre).tokenize_file(joint_file);
-  SourceLocation where{joint_file, 0, 0};
-  for (std::size_t i = 0; i + 1 < tokens.size(); ++i) {
-    if (tokens[i].text == "muscle_file") where = tokens[i + 1].where;
-  }
-  return where;
-}
-
-}  // namespace
-
 LoadedModel load_model(const std::string& path, const std::string& muscle_path,
                        const ReadOptions& options) {
   std::error_code error;
@@ -85,7 +68,7 @@ LoadedModel load_model(const std::string& path, const std::string& muscle_path,
   if (!loaded.muscle_file.empty()) {
     if (!fs::is_regular_file(loaded.muscle_file, error)) {
       if (muscle_path.empty() && !joints.muscle_file.empty()) {
-        throw ParseError(muscle_file_reference(loaded.joint_file, options),
+        throw ParseError(joints.muscle_file_where,
                          "the muscle file '" + joints.muscle_file +
                              "' does not exist (looked for " + loaded.muscle_file + ")");
       }

@@ -130,7 +130,8 @@ class MuscleFileParser {
     if (!is_default && muscle.points.size() < 2) {
       ts_.fail(name.where, "muscle " + muscle.name + " has " +
                                std::to_string(muscle.points.size()) +
-                               " path points; at least 2 (origin and insertion) are needed");
+                               (muscle.points.size() == 1 ? " path point" : " path points") +
+                               "; at least 2 (origin and insertion) are needed");
     }
     if (is_default) {
       default_muscle = std::move(muscle);

@@ -23,9 +23,13 @@ namespace {
 // Fibers and tendons only pull: where a curve's spline dips below zero (between
 // far-apart knots, or extrapolated past its last knot) the force is zero, as
 // SIMM's Delp 1990 muscle clamps active and passive forces at zero.
-double curve_value(const ScalarFunction* f, double x) { return f ? std::max(f->value(x), 0.0) : 0.0; }
+double curve_value(const ScalarFunction* f, double x) {
+  return f ? std::max(f->value(x), 0.0) : 0.0;
+}
 double curve_slope(const ScalarFunction* f, double x) {
-  return f && f->value(x) >= 0.0 ? f->derivative(x) : 0.0;
+  if (!f) return 0.0;
+  double slope = 0.0;
+  return f->value_and_derivative(x, slope) >= 0.0 ? slope : 0.0;
 }
 
 // Everything about the fibers at one fiber length lM, with the thickness
@@ -92,7 +96,8 @@ class Solver {
 
     Fibers f_low = fibers(low), f_high = fibers(high);
     if (residual(f_high) >= 0) return result(f_high, false, 0);  // no fiber force at slack
-    double a = low, b = high;  // residual(a) > 0 > residual(b)
+    // The bracket, kept so that residual(a) > 0 > residual(b).
+    double a = low, b = high;
     if (residual(f_low) <= 0) {
       // The tendon carries nothing even at full pennation: its curve falls back to
       // zero at large strains (a spline overshooting between far-apart knots, as

@@ -42,7 +42,11 @@ std::vector<double> sample_points(double from, double to, double step) {
   x.reserve(static_cast<std::size_t>(count) + 2);
   // Multiplying rather than accumulating keeps the points exact multiples of the step.
   for (std::size_t i = 0; i <= static_cast<std::size_t>(count); ++i) x.push_back(from + i * step);
-  if (to - x.back() > 1e-9 * std::max(step, std::abs(to))) x.push_back(to);
+  if (to - x.back() > 1e-9 * std::max(step, std::abs(to))) {
+    x.push_back(to);
+  } else {
+    x.back() = to;  // the last multiple is `to` but for rounding (either side): make it exact
+  }
   return x;
 }
 

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -30,8 +32,8 @@ double length_at(const Model& model, int muscle, State& state, int coordinate, d
 }
 
 // -(L(q+h) - L(q-h)) / 2h; leaves the state's kinematics at q.
-double finite_difference_moment_arm(const Model& model, int muscle, State& state,
-                                    int coordinate, double h) {
+double finite_difference_moment_arm(const Model& model, int muscle, State& state, int coordinate,
+                                    double h) {
   const double plus = length_at(model, muscle, state, coordinate, +h);
   const double minus = length_at(model, muscle, state, coordinate, -h);
   update_kinematics(model, state);
@@ -64,22 +66,39 @@ void random_pose(const Model& model, std::mt19937& rng, double margin, State& st
 // Checks every muscle of `model` about every coordinate at the state's pose:
 // moment_arm() and moment_arms() against the finite difference. Returns how many
 // (muscle, coordinate) pairs were compared.
-int check_against_finite_differences(const Model& model, State& state, double h,
-                                     double tolerance, const std::string& where) {
+int check_against_finite_differences(const Model& model, State& state, double h, double tolerance,
+                                     const std::string& where, double* max_error = nullptr) {
+  const int n = static_cast<int>(model.coordinates.size());
+  const int muscles = static_cast<int>(model.muscles.size());
+  // Every muscle's length at q + h and q - h in each coordinate: [coordinate][muscle].
+  std::vector<double> plus(static_cast<std::size_t>(n) * muscles);
+  std::vector<double> minus(plus.size());
+  for (int c = 0; c < n; ++c) {
+    const double saved = state.q[c];
+    for (double sign : {+1.0, -1.0}) {
+      state.q[c] = saved + sign * h;
+      update_kinematics(model, state);
+      for (int m = 0; m < muscles; ++m) {
+        (sign > 0 ? plus : minus)[static_cast<std::size_t>(c) * muscles + m] =
+            muscle_tendon_length(model, m, state);
+      }
+    }
+    state.q[c] = saved;
+  }
   update_kinematics(model, state);
   update_velocities(model, state);
-  const int n = static_cast<int>(model.coordinates.size());
   std::vector<double> all(n);
   int compared = 0;
-  for (int m = 0; m < static_cast<int>(model.muscles.size()); ++m) {
+  for (int m = 0; m < muscles; ++m) {
     if (near_range_boundary(model, m, state, 2.0 * h)) continue;
     moment_arms(model, m, state, all.data());
     for (int c = 0; c < n; ++c) {
-      const double fd = finite_difference_moment_arm(model, m, state, c, h);
+      const std::size_t k = static_cast<std::size_t>(c) * muscles + m;
+      const double fd = -(plus[k] - minus[k]) / (2.0 * h);
       const double analytic = moment_arm(model, m, c, state);
-      EXPECT_NEAR(analytic, fd, tolerance)
-          << where << ": muscle " << model.muscles[m].name << " about "
-          << model.coordinates[c].name;
+      if (max_error) *max_error = std::max(*max_error, std::abs(analytic - fd));
+      EXPECT_NEAR(analytic, fd, tolerance) << where << ": muscle " << model.muscles[m].name
+                                           << " about " << model.coordinates[c].name;
       EXPECT_EQ(all[c], analytic) << where << ": moment_arms and moment_arm differ for "
                                   << model.muscles[m].name << " about "
                                   << model.coordinates[c].name;
@@ -99,13 +118,18 @@ TEST(MomentArms, EveryMuscleOfTheShippedModelMatchesAFiniteDifferenceAtRandomPos
   ASSERT_EQ(model.coordinates.size(), 7u);
   State state(model);
   std::mt19937 rng(19900820);
-  const int poses = 200;
+  const int poses = 500;
   int compared = 0;
+  double max_error = 0;
   for (int p = 0; p < poses; ++p) {
     random_pose(model, rng, 2.0 * kStep, state);
     compared += check_against_finite_differences(model, state, kStep, 1e-6,
-                                                 "pose " + std::to_string(p));
+                                                 "pose " + std::to_string(p), &max_error);
   }
+  RecordProperty("compared", compared);
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", max_error);
+  RecordProperty("max_error_m", text);
   // Only a few triples lie within the step of a via point's range boundary.
   EXPECT_GT(compared, poses * 7 * static_cast<int>(model.muscles.size()) * 9 / 10);
 }
@@ -191,8 +215,8 @@ Model pin_joint_model(const Eigen::Vector3d& axis, const Eigen::Vector3d& center
   Model model;
   model.segments = {{"a", {}}, {"b", {}}};
   model.coordinates.push_back(make_coordinate("q", -kPi, kPi));
-  const int identity =
-      add_function(model, "identity", FunctionKind::NaturalCubicSpline, {-10.0, 10.0}, {-10.0, 10.0});
+  const int identity = add_function(model, "identity", FunctionKind::NaturalCubicSpline,
+                                    {-10.0, 10.0}, {-10.0, 10.0});
   Joint joint;
   joint.name = "pin";
   joint.parent = 0;
@@ -270,20 +294,20 @@ Model spline_chain_model() {
   model.coordinates.push_back(make_coordinate("q2", -1.0, 1.0));
   model.coordinates.push_back(make_coordinate("q3", -1.0, 1.0));
   model.coordinates.push_back(make_coordinate("q4", -0.05, 0.05, CoordinateKind::Translational));
-  const int identity =
-      add_function(model, "identity", FunctionKind::NaturalCubicSpline, {-10.0, 10.0}, {-10.0, 10.0});
+  const int identity = add_function(model, "identity", FunctionKind::NaturalCubicSpline,
+                                    {-10.0, 10.0}, {-10.0, 10.0});
   // Shaped like f5 and f6 of Appendix B (knee_angle in radians -> metres).
-  const int tx = add_function(model, "tx", FunctionKind::NaturalCubicSpline,
-                              {-2.0944, -1.74533, -1.39626, -1.0472, -0.698132, -0.349066,
-                               -0.174533, 0.197344},
-                              {-0.0032, 0.00179, 0.00411, 0.0041, 0.00212, -0.0010, -0.0031,
-                               -0.005227});
+  const int tx = add_function(
+      model, "tx", FunctionKind::NaturalCubicSpline,
+      {-2.0944, -1.74533, -1.39626, -1.0472, -0.698132, -0.349066, -0.174533, 0.197344},
+      {-0.0032, 0.00179, 0.00411, 0.0041, 0.00212, -0.0010, -0.0031, -0.005227});
   const int ty = add_function(model, "ty", FunctionKind::NaturalCubicSpline,
                               {-2.0944, -1.22173, -0.523599, -0.349066, -0.174533, 0.159149},
                               {-0.4226, -0.4082, -0.399, -0.3976, -0.3966, -0.395264});
   const int twist = add_function(model, "twist", FunctionKind::NaturalCubicSpline,
                                  {-2.0, -1.0, 0.0, 0.2}, {0.1, -0.05, 0.02, 0.0});
-  const int stretch = add_function(model, "stretch", FunctionKind::Linear, {-1.0, 1.0}, {-0.5, 1.5});
+  const int stretch =
+      add_function(model, "stretch", FunctionKind::Linear, {-1.0, 1.0}, {-0.5, 1.5});
 
   Joint ab;
   ab.name = "ab";
@@ -305,7 +329,8 @@ Model spline_chain_model() {
   bc.child = 2;
   bc.order = {JointStep::Rotation1, JointStep::Translation, JointStep::Rotation3,
               JointStep::Rotation2};
-  bc.axes = {Eigen::Vector3d(0.3, 0.1, 0.9).normalized(), Eigen::Vector3d(0.0, 1.0, 0.2).normalized(),
+  bc.axes = {Eigen::Vector3d(0.3, 0.1, 0.9).normalized(),
+             Eigen::Vector3d(0.0, 1.0, 0.2).normalized(),
              Eigen::Vector3d(1.0, -0.4, 0.1).normalized()};
   bc.dofs[kTx].terms = {DofTerm::make_constant(0.02), DofTerm::make_function(identity, 3)};
   bc.dofs[kTy].terms = {DofTerm::make_constant(-0.3)};
@@ -360,8 +385,10 @@ TEST(MomentArms, AJointListedChildFirstMatchesAFiniteDifference) {
   const Model forward = spline_chain_model();
   for (int variant = 0; variant < 3; ++variant) {
     Model reversed = forward;
-    if (variant == 0 || variant == 2) std::swap(reversed.joints[1].parent, reversed.joints[1].child);
-    if (variant == 1 || variant == 2) std::swap(reversed.joints[0].parent, reversed.joints[0].child);
+    if (variant == 0 || variant == 2)
+      std::swap(reversed.joints[1].parent, reversed.joints[1].child);
+    if (variant == 1 || variant == 2)
+      std::swap(reversed.joints[0].parent, reversed.joints[0].child);
     State state(reversed);
     if (variant == 0 || variant == 2) {
       ASSERT_TRUE(state.walk[1].reversed);

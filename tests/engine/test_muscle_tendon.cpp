@@ -4,6 +4,7 @@
 // rigid tendon, no pennation, no force).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -31,7 +32,9 @@ std::string sci(double v) {
 
 // A curve's force: fibers and tendons only pull, so where a spline dips below zero
 // the force is zero (as SIMM's Delp 1990 muscle clamps it).
-double curve(const ScalarFunction* f, double x) { return f ? std::max(f->value(x), 0.0) : 0.0; }
+double curve(const ScalarFunction* f, double x) {
+  return f ? std::max(f->value(x), 0.0) : 0.0;
+}
 
 // Checks one equilibrium against the parameters' curves, computed here
 // independently of the solver. Returns false (with failures added) when it fails.
@@ -81,7 +84,8 @@ bool check_equilibrium(const MuscleTendonParameters& p, double lmt,
   }
   // The fibers' forces from the curves at the fiber length found.
   const double normalized = e.fiber_length / p.optimal_fiber_length;
-  const double active = std::clamp(p.activation, 0.0, 1.0) * f0 * curve(p.active_force_length, normalized);
+  const double active =
+      std::clamp(p.activation, 0.0, 1.0) * f0 * curve(p.active_force_length, normalized);
   const double passive = f0 * curve(p.passive_force_length, normalized);
   const double tolerance = std::max(1e-8 * f0, 1e-6);
   expect(std::abs(e.active_fiber_force - active) <= 1e-12 * std::max(f0, 1.0),
@@ -98,11 +102,12 @@ bool check_equilibrium(const MuscleTendonParameters& p, double lmt,
     // Equilibrium (7): FT(strain) F0M = FM cos(alpha), the tendon's force taken
     // from the tendon curve at the strain the lengths give.
     const double tendon_side =
-        f0 * curve(p.tendon_force_length,
-                   (lmt - e.fiber_length * cos_alpha - p.tendon_slack_length) / p.tendon_slack_length);
-    expect(std::abs(tendon_side - fiber_side) <= tolerance,
-           "not in equilibrium: tendon " + sci(tendon_side) + " N, fibers " + sci(fiber_side) +
-               " N");
+        f0 *
+        curve(p.tendon_force_length,
+              (lmt - e.fiber_length * cos_alpha - p.tendon_slack_length) / p.tendon_slack_length);
+    expect(
+        std::abs(tendon_side - fiber_side) <= tolerance,
+        "not in equilibrium: tendon " + sci(tendon_side) + " N, fibers " + sci(fiber_side) + " N");
   } else {
     expect(e.tendon_length == p.tendon_slack_length, "a rigid tendon is not at its slack length");
   }
@@ -142,8 +147,8 @@ TEST(MuscleTendon, EveryMuscleIsInEquilibriumOverEachCoordinatesRange) {
     const Coordinate& coordinate = model.coordinates[c];
     for (int i = 0; i < kSamples; ++i) {
       state.q = neutral.q;
-      state.q[c] = coordinate.range_min +
-                   (coordinate.range_max - coordinate.range_min) * i / (kSamples - 1);
+      state.q[c] =
+          coordinate.range_min + (coordinate.range_max - coordinate.range_min) * i / (kSamples - 1);
       update_kinematics(model, state);
       const std::string where = coordinate.name + " = " + std::to_string(state.q[c]);
       for (int m = 0; m < static_cast<int>(model.muscles.size()); ++m) {
@@ -158,8 +163,10 @@ TEST(MuscleTendon, EveryMuscleIsInEquilibriumOverEachCoordinatesRange) {
   const double mean_iterated = static_cast<double>(stats.iterations) / stats.iterated_solves;
   RecordProperty("mean_iterations", sci(mean));
   RecordProperty("mean_iterations_of_iterated_solves", sci(mean_iterated));
-  EXPECT_LE(mean, 6.0) << "the dissertation's method converges in about four iterations";
-  EXPECT_LE(mean_iterated, 6.0);
+  // "This algorithm converges on a solution within about four iterations" (3.2.4);
+  // Newton on the exact slopes does (about 3.2 here); a wrong slope makes it ~5.
+  EXPECT_LE(mean, 4.0);
+  EXPECT_LE(mean_iterated, 4.0);
   EXPECT_LE(stats.max_iterations, 60);
 }
 
@@ -218,8 +225,9 @@ TEST(MuscleTendon, EquilibriumHoldsFromSlackToFarBeyondTheCurves) {
         ++stats.solves;
         stats.iterations += e.iterations;
         if (stats.failures < 20 &&
-            !check_equilibrium(p, lmt, e, std::string(name) + " a=" + std::to_string(a) +
-                                              " lMT=" + std::to_string(lmt))) {
+            !check_equilibrium(
+                p, lmt, e,
+                std::string(name) + " a=" + std::to_string(a) + " lMT=" + std::to_string(lmt))) {
           ++stats.failures;
         }
       }
@@ -235,8 +243,8 @@ MuscleTendonParameters soleus() {
 TEST(MuscleTendon, ShorterThanTheTendonSlackLengthIsSlack) {
   const MuscleTendonParameters p = soleus();
   ASSERT_GT(p.pennation_angle, 0);
-  for (double lmt : {0.0, 0.3 * p.tendon_slack_length, 0.999 * p.tendon_slack_length,
-                     p.tendon_slack_length}) {
+  for (double lmt :
+       {0.0, 0.3 * p.tendon_slack_length, 0.999 * p.tendon_slack_length, p.tendon_slack_length}) {
     const MuscleTendonEquilibrium e = solve_isometric(p, lmt);
     EXPECT_TRUE(e.slack) << lmt;
     EXPECT_EQ(e.tendon_force, 0.0) << lmt;
@@ -288,10 +296,12 @@ TEST(MuscleTendon, ATendonCurveThatFallsBackToZeroStillFindsTheEquilibriumNearSl
   // two knots (strain 0.013 and 9.2): at full pennation the tendon carries
   // nothing. The equilibrium is the one reached by stretching the tendon from
   // slack, at a small strain on the curve's rising part.
-  const MuscleTendonParameters stiff = MuscleTendonParameters::of(lower_limb(), test::muscle("SOLSTIF"));
+  const MuscleTendonParameters stiff =
+      MuscleTendonParameters::of(lower_limb(), test::muscle("SOLSTIF"));
   ASSERT_LT(stiff.tendon_force_length->value(0.5), 0.0) << "the curve is expected to overshoot";
   for (int i = 0; i <= 40; ++i) {
-    const double lmt = stiff.tendon_slack_length + stiff.optimal_fiber_length * (0.5 + 1.0 * i / 40);
+    const double lmt =
+        stiff.tendon_slack_length + stiff.optimal_fiber_length * (0.5 + 1.0 * i / 40);
     const MuscleTendonEquilibrium e = solve_isometric(stiff, lmt);
     check_equilibrium(stiff, lmt, e, "SOLSTIF lMT " + std::to_string(lmt));
     EXPECT_GT(e.tendon_force, 0.3 * stiff.max_force) << lmt;
@@ -326,8 +336,8 @@ TEST(MuscleTendon, HalfActivationHalvesTheActiveForceAtAFiberLength) {
     const MuscleTendonEquilibrium half = solve_isometric(p, lmt);
     check_equilibrium(p, lmt, half, "a = 0.5");
     // At the fiber length found, the active force is half the curve's.
-    EXPECT_NEAR(half.active_fiber_force, 0.5 * p.max_force * fa->value(half.normalized_fiber_length),
-                1e-12 * p.max_force);
+    EXPECT_NEAR(half.active_fiber_force,
+                0.5 * p.max_force * fa->value(half.normalized_fiber_length), 1e-12 * p.max_force);
     p.activation = 1.0;
     const MuscleTendonEquilibrium full = solve_isometric(p, lmt);
     // Less activation lets the elastic tendon shorten: the fibers are longer.
