@@ -154,6 +154,27 @@ void plan_kinematics(const Model& model, State& state) {
       grew = true;
     }
   }
+  // The coordinates each joint depends on, and the joints between each segment and
+  // the root, for coordinates_between().
+  state.joints_to_root.clear();
+  state.joint_coordinates.clear();
+  if (model.joints.size() <= 64 && model.coordinates.size() <= 64) {
+    state.joint_coordinates.assign(model.joints.size(), 0);
+    for (std::size_t j = 0; j < model.joints.size(); ++j) {
+      for (const Dof& dof : model.joints[j].dofs) {
+        for (const DofTerm& term : dof.terms) {
+          if (term.kind == DofTerm::Kind::Function) {
+            state.joint_coordinates[j] |= std::uint64_t{1} << term.coordinate;
+          }
+        }
+      }
+    }
+    state.joints_to_root.assign(segment_count, 0);
+    for (const KinematicStep& step : state.walk) {
+      state.joints_to_root[step.to_segment] =
+          state.joints_to_root[step.from_segment] | (std::uint64_t{1} << step.joint);
+    }
+  }
   for (int s = 0; s < segment_count; ++s) {
     if (!placed[s]) {
       throw std::invalid_argument("segment " + model.segments[s].name +

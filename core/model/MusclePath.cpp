@@ -28,6 +28,21 @@ double muscle_tendon_length(const Model& model, int muscle, const State& state) 
   return length;
 }
 
+bool muscle_depends_on(const Model& model, int muscle, int coordinate, const State& state) {
+  const auto& points = model.muscles[muscle].points;
+  if (points.empty()) return false;
+  // The relative placement of any two points' segments is fixed by the joints on the
+  // paths from the first point's segment to each of the others.
+  std::uint64_t coordinates = 0;
+  for (const PathPoint& point : points) {
+    coordinates |= state.coordinates_between(points.front().segment, point.segment);
+    for (const CoordinateRange& range : point.ranges) {
+      if (range.coordinate == coordinate) return true;
+    }
+  }
+  return coordinate < 64 ? ((coordinates >> coordinate) & 1) != 0 : true;
+}
+
 namespace {
 
 // Calls visit(unit direction from a to b, point a, segment a, point b, segment b)
@@ -60,6 +75,7 @@ double moment_arm(const Model& model, int muscle, int coordinate, const State& s
                 [&](const Eigen::Vector3d& u, const Eigen::Vector3d& a, int sa,
                     const Eigen::Vector3d& b, int sb) {
                   if (sa == sb) return;  // a line within one segment keeps its length
+                  if (!((state.coordinates_between(sa, sb) >> coordinate) & 1)) return;
                   rate += u.dot(state.twist(sb, coordinate).velocity_of(b) -
                                 state.twist(sa, coordinate).velocity_of(a));
                 });
@@ -73,7 +89,11 @@ void moment_arms(const Model& model, int muscle, const State& state, double* out
                 [&](const Eigen::Vector3d& u, const Eigen::Vector3d& a, int sa,
                     const Eigen::Vector3d& b, int sb) {
                   if (sa == sb) return;
-                  for (int c = 0; c < n; ++c) {
+                  // Only the joints between the two segments change this line's
+                  // length; the others move both ends together.
+                  std::uint64_t coordinates = state.coordinates_between(sa, sb);
+                  for (int c = 0; c < n && coordinates; ++c, coordinates >>= 1) {
+                    if (!(coordinates & 1)) continue;
                     out[c] -= u.dot(state.twist(sb, c).velocity_of(b) -
                                     state.twist(sa, c).velocity_of(a));
                   }

@@ -19,6 +19,11 @@ Eigen::Vector3d point_in_root(const PathPoint& point, const State& state);
 // after update_kinematics(). Allocates nothing.
 double muscle_tendon_length(const Model& model, int muscle, const State& state);
 
+// Whether a muscle's length (and so its force and moment arms) can change with a
+// coordinate: some joint between its path points' segments depends on it, or a
+// via point's range does. Needs plan_kinematics() (any State made for the model).
+bool muscle_depends_on(const Model& model, int muscle, int coordinate, const State& state);
+
 // Moment arms by the partial-velocity method (section 3.2.4, equations 1-4, summed
 // over every joint the muscle spans): r = -dL/dq, so a positive moment arm means
 // the muscle's force drives q positive. Needs update_kinematics() and

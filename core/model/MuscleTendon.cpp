@@ -22,24 +22,29 @@ namespace {
 
 // Fibers and tendons only pull: where a curve's spline dips below zero (between
 // far-apart knots, or extrapolated past its last knot) the force is zero, as
-// SIMM's Delp 1990 muscle clamps active and passive forces at zero.
-double curve_value(const ScalarFunction* f, double x) {
-  return f ? std::max(f->value(x), 0.0) : 0.0;
-}
-double curve_slope(const ScalarFunction* f, double x) {
+// SIMM's Delp 1990 muscle clamps active and passive forces at zero. The slope is
+// found in the same look-up as the value.
+double clamped_curve(const ScalarFunction* f, double x, double& slope, std::size_t& hint) {
+  slope = 0.0;
   if (!f) return 0.0;
-  double slope = 0.0;
-  return f->value_and_derivative(x, slope) >= 0.0 ? slope : 0.0;
+  const double value = f->value_and_derivative(x, slope, hint);
+  if (value >= 0.0) return value;
+  slope = 0.0;
+  return 0.0;
 }
 
 // Everything about the fibers at one fiber length lM, with the thickness
-// w = l0M sin(alpha0) held constant.
+// w = l0M sin(alpha0) held constant, and the residual of the equilibrium there.
 struct Fibers {
   double length = 0.0;
   double projected = 0.0;  // lM cos(alpha), along the tendon
   double cos_alpha = 1.0;
   double active = 0.0;   // a fA, normalized by F0M, along the fibers
   double passive = 0.0;  // fP
+  // Tendon force minus the fibers' force along the tendon, normalized by F0M:
+  // positive while the fibers are too short, negative once they are too long.
+  double residual = 0.0;
+  double residual_slope = 0.0;  // d(residual)/d(lM)
 };
 
 class Solver {
@@ -48,41 +53,35 @@ class Solver {
       : p_(p),
         lmt_(lmt),
         width_(p.optimal_fiber_length * std::sin(p.pennation_angle)),
-        a_(std::clamp(p.activation, 0.0, 1.0)) {}
+        a_(std::clamp(p.activation, 0.0, 1.0)),
+        inverse_l0_(1.0 / p.optimal_fiber_length),
+        inverse_ls_(1.0 / p.tendon_slack_length) {}
 
+  // Three curve look-ups: active, passive and tendon, each value with its slope.
   Fibers fibers(double length) const {
     Fibers f;
     f.length = std::max(length, width_);
     f.projected = std::sqrt(std::max(f.length * f.length - width_ * width_, 0.0));
-    f.cos_alpha = f.length > 0 ? f.projected / f.length : 1.0;
-    const double normalized = f.length / p_.optimal_fiber_length;
-    f.active = a_ * curve_value(p_.active_force_length, normalized);
-    f.passive = curve_value(p_.passive_force_length, normalized);
+    const double inverse_length = f.length > 0 ? 1.0 / f.length : 0.0;
+    f.cos_alpha = f.length > 0 ? f.projected * inverse_length : 1.0;
+    const double normalized = f.length * inverse_l0_;
+    double active_slope, passive_slope, tendon_slope;
+    f.active = a_ * clamped_curve(p_.active_force_length, normalized, active_slope, active_hint_);
+    f.passive = clamped_curve(p_.passive_force_length, normalized, passive_slope, passive_hint_);
+    const double strain = (lmt_ - f.projected - p_.tendon_slack_length) * inverse_ls_;
+    const double tendon =
+        clamped_curve(p_.tendon_force_length, strain, tendon_slope, tendon_hint_);
+    f.residual = tendon - (f.active + f.passive) * f.cos_alpha;
+
+    const double inverse_projected = f.projected > 0 ? 1.0 / f.projected : 1e12;
+    const double projected_rate = f.projected > 0 ? f.length * inverse_projected : 1e12;
+    const double cos_rate = f.projected > 0 ? width_ * width_ * inverse_projected *
+                                                  inverse_length * inverse_length
+                                            : 1e12;
+    const double tendon_rate = tendon_slope * (-projected_rate * inverse_ls_);
+    const double fiber_rate = (a_ * active_slope + passive_slope) * inverse_l0_;
+    f.residual_slope = tendon_rate - fiber_rate * f.cos_alpha - (f.active + f.passive) * cos_rate;
     return f;
-  }
-
-  double strain(const Fibers& f) const {
-    return (lmt_ - f.projected - p_.tendon_slack_length) / p_.tendon_slack_length;
-  }
-
-  // Tendon force minus the fibers' force along the tendon, normalized by F0M:
-  // positive while the fibers are too short, negative once they are too long.
-  double residual(const Fibers& f) const {
-    return curve_value(p_.tendon_force_length, strain(f)) - (f.active + f.passive) * f.cos_alpha;
-  }
-
-  double residual_slope(const Fibers& f) const {
-    const double l0 = p_.optimal_fiber_length;
-    const double normalized = f.length / l0;
-    const double projected_rate = f.projected > 0 ? f.length / f.projected : 1e12;
-    const double cos_rate =
-        f.projected > 0 ? width_ * width_ / (f.projected * f.length * f.length) : 1e12;
-    const double tendon_rate = curve_slope(p_.tendon_force_length, strain(f)) *
-                               (-projected_rate / p_.tendon_slack_length);
-    const double fiber_rate = (a_ * curve_slope(p_.active_force_length, normalized) +
-                               curve_slope(p_.passive_force_length, normalized)) /
-                              l0;
-    return tendon_rate - fiber_rate * f.cos_alpha - (f.active + f.passive) * cos_rate;
   }
 
   MuscleTendonEquilibrium solve() const {
@@ -94,41 +93,55 @@ class Solver {
     const double high = std::sqrt((lmt_ - ls) * (lmt_ - ls) + width_ * width_);
     if (!p_.tendon_force_length) return result(fibers(high), false, 0);  // a rigid tendon
 
-    Fibers f_low = fibers(low), f_high = fibers(high);
-    if (residual(f_high) >= 0) return result(f_high, false, 0);  // no fiber force at slack
-    // The bracket, kept so that residual(a) > 0 > residual(b).
+    const Fibers f_high = fibers(high);
+    if (f_high.residual >= 0) return result(f_high, false, 0);  // no fiber force at slack
+    // The bracket, kept so that residual(a) > 0 > residual(b). At `low` the fibers
+    // are fully pennate and pull nothing along the tendon (when they have a
+    // thickness), so the residual there is the tendon's force alone.
     double a = low, b = high;
-    if (residual(f_low) <= 0) {
+    const bool low_is_tendon_only = width_ > 0;
+    double low_residual;
+    if (low_is_tendon_only) {
+      double slope;
+      std::size_t hint = 0;
+      low_residual = clamped_curve(p_.tendon_force_length, (lmt_ - ls) / ls, slope, hint);
+    } else {
+      low_residual = fibers(low).residual;
+    }
+    if (low_residual <= 0) {
       // The tendon carries nothing even at full pennation: its curve falls back to
       // zero at large strains (a spline overshooting between far-apart knots, as
       // SOLSTIF's does). Bracket the root nearest slack instead, stretching the
       // tendon from slack in doubling strains.
       bool bracketed = false;
-      for (double strain = 1e-9; strain < (lmt_ - ls) / ls; strain *= 2.0) {
+      for (double strain = 1e-6; strain < (lmt_ - ls) / ls; strain *= 2.0) {
         const double projected = lmt_ - ls * (1.0 + strain);
         const double x = std::sqrt(projected * projected + width_ * width_);
-        if (residual(fibers(x)) > 0) {
+        if (fibers(x).residual > 0) {
           a = x;
           bracketed = true;
           break;
         }
         b = x;
       }
-      if (!bracketed) return result(f_low, false, 0);
+      if (!bracketed) return result(fibers(low), false, 0);
     }
 
-    // The dissertation's guess: the tendon stretched about as much as at F0M.
-    const double guess_projected = std::max(lmt_ - ls * 1.02, 0.0);
+    // The guess: the tendon stretched by the force the fibers would pull with a
+    // rigid tendon, on a tendon that reaches F0M at 3.3% strain (Zajac's generic
+    // tendon, Appendix A's curve).
+    const double rigid_force = (f_high.active + f_high.passive) * f_high.cos_alpha;
+    const double guess_projected = std::max(lmt_ - ls * (1.0 + 0.033 * rigid_force), 0.0);
     double x = std::clamp(std::sqrt(guess_projected * guess_projected + width_ * width_), a, b);
     double step = b - a, previous_step = step;
     Fibers f = fibers(x);
-    double r = residual(f);
+    double r = f.residual;
     int iterations = 0;
-    constexpr double kForceTolerance = 1e-12;
+    constexpr double kForceTolerance = 1e-10;  // of F0M: micronewtons
     for (; iterations < 200 && std::abs(r) > kForceTolerance; ++iterations) {
       (r > 0 ? a : b) = x;
       if (b - a <= 1e-15 * high) break;
-      const double slope = residual_slope(f);
+      const double slope = f.residual_slope;
       const double newton = slope != 0 ? x - r / slope : a - 1.0;
       // Newton where it stays inside the bracket and converges fast enough;
       // otherwise halve the bracket (Numerical Recipes' rtsafe).
@@ -142,7 +155,7 @@ class Solver {
         x = newton;
       }
       f = fibers(x);
-      r = residual(f);
+      r = f.residual;
     }
     return result(f, false, iterations);
   }
@@ -180,6 +193,10 @@ class Solver {
   double lmt_;
   double width_;
   double a_;
+  double inverse_l0_;
+  double inverse_ls_;
+  // The curve pieces of the last evaluation: Newton's steps stay close.
+  mutable std::size_t active_hint_ = 0, passive_hint_ = 0, tendon_hint_ = 0;
 };
 
 }  // namespace

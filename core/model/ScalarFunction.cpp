@@ -212,6 +212,11 @@ double ScalarFunction::derivative(double x) const {
 }
 
 double ScalarFunction::value_and_derivative(double x, double& slope) const {
+  std::size_t hint = 0;
+  return value_and_derivative(x, slope, hint);
+}
+
+double ScalarFunction::value_and_derivative(double x, double& slope, std::size_t& hint) const {
   const std::size_t last = x_.size() - 1;
   if (kind_ == FunctionKind::Step) {
     slope = 0.0;
@@ -225,7 +230,8 @@ double ScalarFunction::value_and_derivative(double x, double& slope) const {
     slope = b_[last];
     return extrapolate(y_[last], x - x_[last], b_[last]);
   }
-  const std::size_t i = segment_containing(x);
+  if (!(hint < last && x_[hint] <= x && x < x_[hint + 1])) hint = segment_containing(x);
+  const std::size_t i = hint;
   const double dx = x - x_[i];
   slope = b_[i] + dx * (2.0 * c_[i] + 3.0 * dx * d_[i]);
   return y_[i] + dx * (b_[i] + dx * (c_[i] + dx * d_[i]));

@@ -50,6 +50,9 @@ class ScalarFunction {
   double derivative(double x) const;
   // value() and derivative() with one look-up of the piece, for solvers that need both.
   double value_and_derivative(double x, double& slope) const;
+  // The same, trying the piece `hint` first and leaving there the piece used: a
+  // solver that evaluates one curve at nearby points finds its piece at once.
+  double value_and_derivative(double x, double& slope, std::size_t& hint) const;
 
   // Editing (the joint editor moves, adds and deletes knots). Each validates the new knots,
   // throws std::invalid_argument (std::out_of_range for a bad index) and leaves the function

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <vector>
 
 #include "model/MuscleTendon.h"
@@ -58,6 +59,21 @@ class State {
   std::vector<RigidTransform> segment_to_root;  // one per segment
   std::vector<KinematicStep> walk;              // joint order from the root
   int root_segment = 0;
+  // Which coordinates can change the length of a line between two segments: those
+  // of the joints on the tree path between them (bit c for coordinate c). Empty
+  // when the model has more than 64 joints or coordinates; then every coordinate is
+  // taken. Planned with the walk.
+  std::vector<std::uint64_t> joints_to_root;     // per segment, bit j for joint j
+  std::vector<std::uint64_t> joint_coordinates;  // per joint, bit c for coordinate c
+  std::uint64_t coordinates_between(int a, int b) const {
+    if (joints_to_root.empty()) return ~std::uint64_t{0};
+    std::uint64_t joints = joints_to_root[a] ^ joints_to_root[b];
+    std::uint64_t coordinates = 0;
+    for (; joints; joints &= joints - 1) {
+      coordinates |= joint_coordinates[__builtin_ctzll(joints)];
+    }
+    return coordinates;
+  }
   // Valid after update_velocities(): [segment * coordinate count + coordinate].
   std::vector<Twist> segment_twists;
 

@@ -1,5 +1,7 @@
 #include "model/Sweep.h"
 
+#include "model/MusclePath.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -134,11 +136,17 @@ SweepResult sweep(const Model& model, const State& pose, const SweepRequest& req
   result.x = sample_points(request.from, request.to, request.step);
   result.curves.assign(request.sum ? 1 : request.muscles.size(),
                        std::vector<double>(result.x.size()));
+  // Muscles whose length does not depend on the swept coordinate are solved once.
   State state = pose;
+  std::vector<int> changing;
+  std::vector<int> constant;
+  for (int m : request.muscles) {
+    (muscle_depends_on(model, m, request.coordinate, state) ? changing : constant).push_back(m);
+  }
   for (std::size_t i = 0; i < result.x.size(); ++i) {
     state.q = pose.q;
     state.q[request.coordinate] = result.x[i];
-    evaluate_muscles(model, request.muscles, state);
+    evaluate_muscles(model, i == 0 ? request.muscles : changing, state);
     if (request.sum) {
       result.curves[0][i] = summed_value(state, request, moment_coordinate);
     } else {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/ShippedModel.h"
+#include "model/MusclePath.h"
 #include "model/Sweep.h"
 #include "model/Units.h"
 
@@ -72,9 +73,19 @@ TEST(Sweep, EveryQuantityEqualsTheEvaluationAtTheSamePose) {
         evaluate_pose(model, state);
         for (std::size_t m = 0; m < request.muscles.size(); ++m) {
           ASSERT_EQ(result.curves[m].size(), result.x.size());
-          EXPECT_EQ(result.curves[m][i], quantity_value(state, request.muscles[m], q, mc))
-              << to_string(q) << " of " << model.muscles[request.muscles[m]].name << " at "
-              << result.x[i];
+          const double expected = quantity_value(state, request.muscles[m], q, mc);
+          if (muscle_depends_on(model, request.muscles[m], request.coordinate, state)) {
+            EXPECT_EQ(result.curves[m][i], expected)
+                << to_string(q) << " of " << model.muscles[request.muscles[m]].name << " at "
+                << result.x[i];
+          } else {
+            // Solved once for the whole sweep: exactly constant, and equal to a fresh
+            // evaluation up to the rounding of the segments' placements.
+            EXPECT_EQ(result.curves[m][i], result.curves[m][0]);
+            EXPECT_NEAR(result.curves[m][i], expected, 1e-12 * std::abs(expected) + 1e-15)
+                << to_string(q) << " of " << model.muscles[request.muscles[m]].name << " at "
+                << result.x[i];
+          }
         }
       }
     }
@@ -293,7 +304,10 @@ TEST(Sweep, AGridIsSweepsAtFixedValuesOfTheSecondCoordinate) {
       const SweepResult s = sweep(model, fixed, summed);
       ASSERT_EQ(s.x, g.x);
       for (std::size_t i = 0; i < g.x.size(); ++i) {
-        EXPECT_EQ(g.values[i * g.y.size() + j], s.curves[0][i])
+        // A sweep solves the muscles that do not span the swept knee once (SOL here),
+        // so the two agree up to the rounding of the segments' placements.
+        EXPECT_NEAR(g.values[i * g.y.size() + j], s.curves[0][i],
+                    1e-12 * std::abs(s.curves[0][i]) + 1e-15)
             << to_string(q) << " at (" << g.x[i] << ", " << g.y[j] << ")";
       }
     }
@@ -423,6 +437,28 @@ TEST(Sweep, TheParameterChangeSearchRefusesWhatItCannotDo) {
                                                MuscleParameter::TendonSlackLength, 0.05,
                                                ForcePart::Passive)
                    .has_value());
+}
+
+
+TEST(Sweep, MusclesDependOnTheCoordinatesOfTheJointsTheySpan) {
+  const Model& model = lower_limb();
+  const State state(model);
+  const int hip = coordinate("hip_flexion"), knee = coordinate("knee_angle");
+  const int ankle = coordinate("ankle_angle");
+  EXPECT_FALSE(muscle_depends_on(model, muscle("SOL"), knee, state));
+  EXPECT_FALSE(muscle_depends_on(model, muscle("SOL"), hip, state));
+  EXPECT_TRUE(muscle_depends_on(model, muscle("SOL"), ankle, state));
+  EXPECT_TRUE(muscle_depends_on(model, muscle("MEDGAS"), knee, state));
+  EXPECT_TRUE(muscle_depends_on(model, muscle("RF"), hip, state));
+  EXPECT_TRUE(muscle_depends_on(model, muscle("RF"), knee, state));  // through the patella
+  EXPECT_FALSE(muscle_depends_on(model, muscle("VASINT"), hip, state));
+  EXPECT_FALSE(muscle_depends_on(model, muscle("GMED1"), knee, state));
+  // And its moment arms about what it does not span are exactly zero.
+  State evaluated(model);
+  evaluate_pose(model, evaluated);
+  EXPECT_EQ(evaluated.moment_arm(muscle("SOL"), knee), 0.0);
+  EXPECT_EQ(evaluated.moment_arm(muscle("GMED1"), ankle), 0.0);
+  EXPECT_NE(evaluated.moment_arm(muscle("MEDGAS"), knee), 0.0);
 }
 
 }  // namespace
