@@ -16,9 +16,9 @@ void prepare(const Model& model, State& state) {
 }
 
 void solve_muscle(const Model& model, int m, State& state) {
-  const double length = muscle_tendon_length(model, m, state);
+  const double length = length_and_moment_arms(
+      model, m, state, &state.moment_arms[static_cast<std::size_t>(m) * state.q.size()]);
   state.muscles[m] = solve_isometric(MuscleTendonParameters::of(model, m), length);
-  moment_arms(model, m, state, &state.moment_arms[static_cast<std::size_t>(m) * state.q.size()]);
 }
 
 }  // namespace

@@ -45,8 +45,8 @@ bool muscle_depends_on(const Model& model, int muscle, int coordinate, const Sta
 
 namespace {
 
-// Calls visit(unit direction from a to b, point a, segment a, point b, segment b)
-// for each line of the path between consecutive active points.
+// Calls visit(unit direction from a to b, point a, segment a, point b, segment b,
+// length) for each line of the path between consecutive active points.
 template <class Visit>
 void for_each_line(const Model& model, int muscle, const State& state, Visit visit) {
   bool have_previous = false;
@@ -59,7 +59,9 @@ void for_each_line(const Model& model, int muscle, const State& state, Visit vis
       const Eigen::Vector3d line = current - previous;
       const double length = line.norm();
       // Coincident points have no direction and add nothing to the length's rate.
-      if (length > 0) visit(line / length, previous, previous_segment, current, point.segment);
+      if (length > 0) {
+        visit(line / length, previous, previous_segment, current, point.segment, length);
+      }
     }
     previous = current;
     previous_segment = point.segment;
@@ -73,7 +75,7 @@ double moment_arm(const Model& model, int muscle, int coordinate, const State& s
   double rate = 0.0;  // dL/dq
   for_each_line(model, muscle, state,
                 [&](const Eigen::Vector3d& u, const Eigen::Vector3d& a, int sa,
-                    const Eigen::Vector3d& b, int sb) {
+                    const Eigen::Vector3d& b, int sb, double) {
                   if (sa == sb) return;  // a line within one segment keeps its length
                   if (!((state.coordinates_between(sa, sb) >> coordinate) & 1)) return;
                   rate += u.dot(state.twist(sb, coordinate).velocity_of(b) -
@@ -82,12 +84,14 @@ double moment_arm(const Model& model, int muscle, int coordinate, const State& s
   return -rate;
 }
 
-void moment_arms(const Model& model, int muscle, const State& state, double* out) {
+double length_and_moment_arms(const Model& model, int muscle, const State& state, double* out) {
   const int n = static_cast<int>(state.q.size());
   for (int c = 0; c < n; ++c) out[c] = 0.0;
+  double total = 0.0;
   for_each_line(model, muscle, state,
                 [&](const Eigen::Vector3d& u, const Eigen::Vector3d& a, int sa,
-                    const Eigen::Vector3d& b, int sb) {
+                    const Eigen::Vector3d& b, int sb, double length) {
+                  total += length;
                   if (sa == sb) return;
                   // Only the joints between the two segments change this line's
                   // length; the others move both ends together.
@@ -98,6 +102,11 @@ void moment_arms(const Model& model, int muscle, const State& state, double* out
                                     state.twist(sa, c).velocity_of(a));
                   }
                 });
+  return total;
+}
+
+void moment_arms(const Model& model, int muscle, const State& state, double* out) {
+  length_and_moment_arms(model, muscle, state, out);
 }
 
 }  // namespace reconsim

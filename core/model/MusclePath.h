@@ -31,5 +31,7 @@ bool muscle_depends_on(const Model& model, int muscle, int coordinate, const Sta
 double moment_arm(const Model& model, int muscle, int coordinate, const State& state);
 // All coordinates at once into out[0 .. coordinate count). Allocates nothing.
 void moment_arms(const Model& model, int muscle, const State& state, double* out);
+// Both in one pass over the path: returns the muscle-tendon length.
+double length_and_moment_arms(const Model& model, int muscle, const State& state, double* out);
 
 }  // namespace reconsim
