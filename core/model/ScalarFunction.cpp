@@ -216,27 +216,6 @@ double ScalarFunction::value_and_derivative(double x, double& slope) const {
   return value_and_derivative(x, slope, hint);
 }
 
-double ScalarFunction::value_and_derivative(double x, double& slope, std::size_t& hint) const {
-  const std::size_t last = x_.size() - 1;
-  if (kind_ == FunctionKind::Step) {
-    slope = 0.0;
-    return value(x);
-  }
-  if (x < x_[0]) {
-    slope = b_[0];
-    return extrapolate(y_[0], x - x_[0], b_[0]);
-  }
-  if (x >= x_[last]) {
-    slope = b_[last];
-    return extrapolate(y_[last], x - x_[last], b_[last]);
-  }
-  if (!(hint < last && x_[hint] <= x && x < x_[hint + 1])) hint = segment_containing(x);
-  const std::size_t i = hint;
-  const double dx = x - x_[i];
-  slope = b_[i] + dx * (2.0 * c_[i] + 3.0 * dx * d_[i]);
-  return y_[i] + dx * (b_[i] + dx * (c_[i] + dx * d_[i]));
-}
-
 void ScalarFunction::set_points(std::vector<double> x, std::vector<double> y) {
   if (const auto problem = find_problem(x, y)) throw std::invalid_argument(problem->second);
   x_ = std::move(x);

@@ -52,7 +52,19 @@ class ScalarFunction {
   double value_and_derivative(double x, double& slope) const;
   // The same, trying the piece `hint` first and leaving there the piece used: a
   // solver that evaluates one curve at nearby points finds its piece at once.
-  double value_and_derivative(double x, double& slope, std::size_t& hint) const;
+  // Inline: it is the inner loop of the muscle-tendon equilibrium.
+  double value_and_derivative(double x, double& slope, std::size_t& hint) const {
+    const std::size_t last = x_.size() - 1;
+    if (kind_ != FunctionKind::Step && x >= x_[0] && x < x_[last]) {
+      if (!(hint < last && x_[hint] <= x && x < x_[hint + 1])) hint = segment_containing(x);
+      const std::size_t i = hint;
+      const double dx = x - x_[i];
+      slope = b_[i] + dx * (2.0 * c_[i] + 3.0 * dx * d_[i]);
+      return y_[i] + dx * (b_[i] + dx * (c_[i] + dx * d_[i]));
+    }
+    slope = derivative(x);  // steps and beyond the ends
+    return value(x);
+  }
 
   // Editing (the joint editor moves, adds and deletes knots). Each validates the new knots,
   // throws std::invalid_argument (std::out_of_range for a bad index) and leaves the function
