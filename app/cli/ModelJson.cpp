@@ -2,6 +2,7 @@
 
 #include <iomanip>
 
+#include "cli/ModelArguments.h"
 #include "io/JointFileReader.h"
 #include "model/Units.h"
 
@@ -12,13 +13,8 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 bool is_rotational(const Coordinate& c) { return c.kind == CoordinateKind::Rotational; }
-double to_user(const Coordinate& c, double si) { return is_rotational(c) ? radians_to_degrees(si) : si; }
-const char* unit(const Coordinate& c) { return is_rotational(c) ? "deg" : "m"; }
-
-const char* step_name(JointStep s) {
-  static const char* const names[] = {"t", "r1", "r2", "r3"};
-  return names[static_cast<int>(s)];
-}
+double to_user(const Coordinate& c, double si) { return coordinate_to_user(c, si); }
+const char* unit(const Coordinate& c) { return coordinate_unit(c); }
 
 Json dof_json(const Model& model, int dof, const Dof& value) {
   Json terms = Json::array();
@@ -80,7 +76,7 @@ Json model_to_json(const LoadedModel& loaded) {
     Json joint{{"name", j.name},
                {"parent", model.segments[j.parent].name},
                {"child", model.segments[j.child].name}};
-    for (JointStep s : j.order) joint["order"].push_back(step_name(s));
+    for (JointStep s : j.order) joint["order"].push_back(to_string(s));
     for (const auto& axis : j.axes) joint["axes"].push_back({axis.x(), axis.y(), axis.z()});
     for (int dof = 0; dof < kDofCount; ++dof) joint["dofs"][dof_name(dof)] = dof_json(model, dof, j.dofs[dof]);
     json["joints"].push_back(joint);
@@ -150,7 +146,7 @@ void print_model_summary(const LoadedModel& loaded, std::ostream& out) {
   for (const Joint& j : model.joints) {
     out << "  " << std::setw(10) << j.name << " " << model.segments[j.parent].name << " -> "
         << model.segments[j.child].name << ", order";
-    for (JointStep s : j.order) out << " " << step_name(s);
+    for (JointStep s : j.order) out << " " << to_string(s);
     out << "\n";
   }
   out << "\nFunctions (" << model.functions.size() << "):";

@@ -23,16 +23,6 @@ const char* function_block(FunctionKind kind) {
   return "naturalcubicspline";
 }
 
-const char* step_name(JointStep step) {
-  switch (step) {
-    case JointStep::Translation: return "t";
-    case JointStep::Rotation1: return "r1";
-    case JointStep::Rotation2: return "r2";
-    case JointStep::Rotation3: return "r3";
-  }
-  return "t";
-}
-
 std::string vector_text(const Eigen::Vector3d& v) {
   return format_number(v.x()) + " " + format_number(v.y()) + " " + format_number(v.z());
 }
@@ -98,7 +88,7 @@ void write_joint_file(const Model& model, std::ostream& out, const std::string& 
     out << "segments " << model.segments[joint.parent].name << " "
         << model.segments[joint.child].name << "\n";
     out << "order";
-    for (JointStep step : joint.order) out << " " << step_name(step);
+    for (JointStep step : joint.order) out << " " << to_string(step);
     out << "\n";
     for (int a = 0; a < 3; ++a) out << "axis" << a + 1 << " " << vector_text(joint.axes[a]) << "\n";
     for (int dof = 0; dof < kDofCount; ++dof) write_dof(out, model, dof, joint.dofs[dof]);

@@ -56,6 +56,7 @@ struct Joint {
   static bool is_rotation(int dof) { return dof >= kR1; }
 };
 
-const char* dof_name(int dof);  // "tx" ... "r3"
+const char* dof_name(int dof);        // "tx" ... "r3"
+const char* to_string(JointStep step);  // "t", "r1", "r2", "r3", as in `order`
 
 }  // namespace reconsim

@@ -18,6 +18,16 @@ const char* dof_name(int dof) {
   return dof >= 0 && dof < kDofCount ? names[dof] : "?";
 }
 
+const char* to_string(JointStep step) {
+  switch (step) {
+    case JointStep::Translation: return "t";
+    case JointStep::Rotation1: return "r1";
+    case JointStep::Rotation2: return "r2";
+    case JointStep::Rotation3: return "r3";
+  }
+  return "?";
+}
+
 const char* to_string(MuscleParameter p) {
   switch (p) {
     case MuscleParameter::MaxForce: return "max_force";
