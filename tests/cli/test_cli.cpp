@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "common/AppendixA.h"
 #include "common/TestPaths.h"
 
 namespace reconsim {
@@ -70,6 +71,21 @@ TEST_F(Cli, InfoJsonOnTheDefaultModelReportsTheWholeModel) {
   EXPECT_EQ(knee["unit"], "deg");
   EXPECT_DOUBLE_EQ(knee["range"][0].template get<double>(), -90.0);
   EXPECT_DOUBLE_EQ(knee["range"][1].template get<double>(), 0.0);
+  // Every muscle's four parameters equal Appendix A.
+  for (std::size_t i = 0; i < std::size(test::kAppendixA); ++i) {
+    const auto& expected = test::kAppendixA[i];
+    const auto& m = json["muscles"][i];
+    EXPECT_EQ(m["name"], expected.name);
+    EXPECT_DOUBLE_EQ(m["max_force"].template get<double>(), expected.max_force) << expected.name;
+    EXPECT_DOUBLE_EQ(m["optimal_fiber_length"].template get<double>(),
+                     expected.optimal_fiber_length)
+        << expected.name;
+    EXPECT_DOUBLE_EQ(m["tendon_slack_length"].template get<double>(),
+                     expected.tendon_slack_length)
+        << expected.name;
+    EXPECT_NEAR(m["pennation_angle_deg"].template get<double>(), expected.pennation_angle, 1e-12)
+        << expected.name;
+  }
   const auto& sol = json["muscles"][33];
   EXPECT_EQ(sol["name"], "SOL");
   EXPECT_DOUBLE_EQ(sol["max_force"].template get<double>(), 2839.0);
