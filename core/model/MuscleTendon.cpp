@@ -6,15 +6,35 @@
 namespace reconsim {
 
 MuscleTendonParameters MuscleTendonParameters::of(const Model& model, int muscle) {
+  // Model::parameter() and Model::curve() resolved here with the muscle and the
+  // default muscle looked up once, not once per value: this runs for every muscle
+  // of every pose. The same inheritance: the muscle's own, else the default
+  // muscle's, else the built-in value (parameters) or none (curves).
+  const Muscle& own = model.muscles.at(muscle);
+  const Muscle* inherited = model.default_muscle ? &*model.default_muscle : nullptr;
+  auto parameter = [&](MuscleParameter which) {
+    if (const auto& value = own.parameter(which)) return *value;
+    if (inherited) {
+      if (const auto& value = inherited->parameter(which)) return *value;
+    }
+    return Model::builtin_parameter(which);
+  };
+  auto curve = [&](MuscleCurve which) -> const ScalarFunction* {
+    if (const auto& function = own.curve(which)) return &*function;
+    if (inherited) {
+      if (const auto& function = inherited->curve(which)) return &*function;
+    }
+    return nullptr;
+  };
   MuscleTendonParameters p;
-  p.max_force = model.parameter(muscle, MuscleParameter::MaxForce);
-  p.optimal_fiber_length = model.parameter(muscle, MuscleParameter::OptimalFiberLength);
-  p.tendon_slack_length = model.parameter(muscle, MuscleParameter::TendonSlackLength);
-  p.pennation_angle = model.parameter(muscle, MuscleParameter::PennationAngle);
-  p.activation = model.parameter(muscle, MuscleParameter::Activation);
-  p.tendon_force_length = model.curve(muscle, MuscleCurve::TendonForceLength);
-  p.active_force_length = model.curve(muscle, MuscleCurve::ActiveForceLength);
-  p.passive_force_length = model.curve(muscle, MuscleCurve::PassiveForceLength);
+  p.max_force = parameter(MuscleParameter::MaxForce);
+  p.optimal_fiber_length = parameter(MuscleParameter::OptimalFiberLength);
+  p.tendon_slack_length = parameter(MuscleParameter::TendonSlackLength);
+  p.pennation_angle = parameter(MuscleParameter::PennationAngle);
+  p.activation = parameter(MuscleParameter::Activation);
+  p.tendon_force_length = curve(MuscleCurve::TendonForceLength);
+  p.active_force_length = curve(MuscleCurve::ActiveForceLength);
+  p.passive_force_length = curve(MuscleCurve::PassiveForceLength);
   return p;
 }
 
@@ -23,8 +43,12 @@ namespace {
 // Fibers and tendons only pull: where a curve's spline dips below zero (between
 // far-apart knots, or extrapolated past its last knot) the force is zero, as
 // SIMM's Delp 1990 muscle clamps active and passive forces at zero. The slope is
-// found in the same look-up as the value.
-double clamped_curve(const ScalarFunction* f, double x, double& slope, std::size_t& hint) {
+// found in the same look-up as the value. Inlined: it is called three times per
+// evaluation of the residual, and a call's overhead is a good part of its cost.
+#if defined(__GNUC__)
+[[gnu::always_inline]]
+#endif
+inline double clamped_curve(const ScalarFunction* f, double x, double& slope, std::size_t& hint) {
   slope = 0.0;
   if (!f) return 0.0;
   const double value = f->value_and_derivative(x, slope, hint);
@@ -52,7 +76,9 @@ class Solver {
   Solver(const MuscleTendonParameters& p, double lmt)
       : p_(p),
         lmt_(lmt),
-        width_(p.optimal_fiber_length * std::sin(p.pennation_angle)),
+        // Many muscles have no pennation: no sin() for them.
+        width_(p.pennation_angle != 0 ? p.optimal_fiber_length * std::sin(p.pennation_angle)
+                                      : 0.0),
         a_(std::clamp(p.activation, 0.0, 1.0)),
         inverse_l0_(1.0 / p.optimal_fiber_length),
         inverse_ls_(1.0 / p.tendon_slack_length) {}
@@ -86,7 +112,14 @@ class Solver {
 
   MuscleTendonEquilibrium solve() const {
     const double ls = p_.tendon_slack_length;
-    if (lmt_ <= ls) return result(fibers(width_), /*slack=*/true, 0);
+    if (lmt_ <= ls) {
+      // Slack: only the geometry of the fully pennate fibers is reported (no
+      // force anywhere), so the curves need not be looked up.
+      Fibers fully_pennate;
+      fully_pennate.length = width_;
+      fully_pennate.projected = 0.0;
+      return result(fully_pennate, /*slack=*/true, 0);
+    }
     // The fiber length at which the tendon is just slack: no shorter fibers than
     // `low` (fully pennate), no longer than `high` (zero tendon strain).
     const double low = width_;
@@ -95,57 +128,91 @@ class Solver {
 
     const Fibers f_high = fibers(high);
     if (f_high.residual >= 0) return result(f_high, false, 0);  // no fiber force at slack
-    // The bracket, kept so that residual(a) > 0 > residual(b). At `low` the fibers
-    // are fully pennate and pull nothing along the tendon (when they have a
-    // thickness), so the residual there is the tendon's force alone.
-    double a = low, b = high;
-    const bool low_is_tendon_only = width_ > 0;
-    double low_residual;
-    if (low_is_tendon_only) {
-      double slope;
-      std::size_t hint = 0;
-      low_residual = clamped_curve(p_.tendon_force_length, (lmt_ - ls) / ls, slope, hint);
-    } else {
-      low_residual = fibers(low).residual;
-    }
-    if (low_residual <= 0) {
-      // The tendon carries nothing even at full pennation: its curve falls back to
-      // zero at large strains (a spline overshooting between far-apart knots, as
-      // SOLSTIF's does). Bracket the root nearest slack instead, stretching the
-      // tendon from slack in doubling strains.
-      bool bracketed = false;
-      for (double strain = 1e-6; strain < (lmt_ - ls) / ls; strain *= 2.0) {
-        const double projected = lmt_ - ls * (1.0 + strain);
-        const double x = std::sqrt(projected * projected + width_ * width_);
-        if (fibers(x).residual > 0) {
-          a = x;
-          bracketed = true;
-          break;
-        }
-        b = x;
-      }
-      if (!bracketed) return result(fibers(low), false, 0);
-    }
 
     // The guess: the tendon stretched by the force the fibers would pull with a
     // rigid tendon, on a tendon that reaches F0M at 3.3% strain (Zajac's generic
     // tendon, Appendix A's curve).
     const double rigid_force = (f_high.active + f_high.passive) * f_high.cos_alpha;
     const double guess_projected = std::max(lmt_ - ls * (1.0 + 0.033 * rigid_force), 0.0);
-    double x = std::clamp(std::sqrt(guess_projected * guess_projected + width_ * width_), a, b);
-    double step = b - a, previous_step = step;
-    Fibers f = fibers(x);
-    double r = f.residual;
+    const double guess = std::sqrt(guess_projected * guess_projected + width_ * width_);
+
+    // Normally the tendon pulls even at full pennation, so residual(low) > 0 and
+    // [low, high] brackets the root. Checking that costs a curve look-up (all
+    // three without pennation), and iterate() does it only when it must: an
+    // iterate with a positive residual brackets the root just as well, and
+    // Newton's first step usually gives one (the tendon curve is convex, so from
+    // the guess's side, too long, the step overshoots to too short).
+    Fibers f;
     int iterations = 0;
+    if (iterate(low, high, /*a_is_checked=*/false, guess, high, f, iterations)) {
+      return result(f, false, iterations);
+    }
+
+    // The tendon carries nothing even at full pennation: its curve falls back to
+    // zero at large strains (a spline overshooting between far-apart knots, as
+    // SOLSTIF's does). Bracket the root nearest slack instead, stretching the
+    // tendon from slack in doubling strains.
+    double a = low, b = high;
+    bool bracketed = false;
+    for (double strain = 1e-6; strain < (lmt_ - ls) / ls; strain *= 2.0) {
+      const double projected = lmt_ - ls * (1.0 + strain);
+      const double x = std::sqrt(projected * projected + width_ * width_);
+      if (fibers(x).residual > 0) {
+        a = x;
+        bracketed = true;
+        break;
+      }
+      b = x;
+    }
+    if (!bracketed) return result(fibers(low), false, 0);
+    iterations = 0;
+    iterate(a, b, /*a_is_checked=*/true, guess, high, f, iterations);
+    return result(f, false, iterations);
+  }
+
+ private:
+  // The residual at `low`, fully pennate. With a thickness the fibers there pull
+  // nothing along the tendon, so it is the tendon's force alone.
+  double low_residual() const {
+    if (width_ > 0) {
+      double slope;
+      std::size_t hint = 0;
+      const double ls = p_.tendon_slack_length;
+      return clamped_curve(p_.tendon_force_length, (lmt_ - ls) / ls, slope, hint);
+    }
+    return fibers(width_).residual;
+  }
+
+  // Newton steps on the curves' slopes from `x` (clamped into [a, b]), kept
+  // inside the bracket, which always holds the root: residual(a) > 0 >
+  // residual(b). residual(b) < 0 is known; residual(a) > 0 is assumed until an
+  // iterate with a positive residual replaces `a`, or checked (low_residual())
+  // when a bisection or the answer depends on it. Returns false, with `f` and
+  // `iterations` meaningless, if the check fails; otherwise `f` is the answer.
+  bool iterate(double a, double b, bool a_is_checked, double x, double high, Fibers& f,
+               int& iterations) const {
+    x = std::clamp(x, a, b);
+    double step = b - a, previous_step = step;
+    f = fibers(x);
+    double r = f.residual;
     constexpr double kForceTolerance = 1e-10;  // of F0M: micronewtons
     for (; iterations < 200 && std::abs(r) > kForceTolerance; ++iterations) {
-      (r > 0 ? a : b) = x;
+      if (r > 0) {
+        a = x;
+        a_is_checked = true;
+      } else {
+        b = x;
+      }
       if (b - a <= 1e-15 * high) break;
       const double slope = f.residual_slope;
       const double newton = slope != 0 ? x - r / slope : a - 1.0;
       // Newton where it stays inside the bracket and converges fast enough;
       // otherwise halve the bracket (Numerical Recipes' rtsafe).
       if (newton <= a || newton >= b || std::abs(2.0 * r) > std::abs(previous_step * slope)) {
+        if (!a_is_checked) {
+          if (low_residual() <= 0) return false;
+          a_is_checked = true;
+        }
         previous_step = step;
         step = 0.5 * (b - a);
         x = a + step;
@@ -157,10 +224,11 @@ class Solver {
       f = fibers(x);
       r = f.residual;
     }
-    return result(f, false, iterations);
+    // Converged without ever seeing the fibers too short: a root, but the one
+    // wanted only if the tendon does pull at full pennation.
+    return a_is_checked || low_residual() > 0;
   }
 
- private:
   MuscleTendonEquilibrium result(const Fibers& f, bool slack, int iterations) const {
     MuscleTendonEquilibrium e;
     const double ls = p_.tendon_slack_length;
@@ -169,7 +237,8 @@ class Solver {
     e.normalized_fiber_length = f.length / p_.optimal_fiber_length;
     // From the thickness and the projection, not acos(cos alpha), which loses the
     // angle's digits when it is small (long fibers).
-    e.pennation_angle = std::atan2(width_, f.projected);
+    // (0 without thickness, as atan2 gives, without its cost.)
+    e.pennation_angle = width_ != 0 ? std::atan2(width_, f.projected) : 0.0;
     e.slack = slack;
     e.iterations = iterations;
     if (slack) {
