@@ -4,7 +4,7 @@
 # Everything the current tree builds with. Only missing ones are installed.
 RECONSIM_PACKAGES=(
   cmake g++ make ccache pkg-config
-  libeigen3-dev nlohmann-json3-dev libcli11-dev
+  libeigen3-dev nlohmann-json3-dev libcli11-dev liblua5.4-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

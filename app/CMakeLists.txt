@@ -9,9 +9,11 @@ add_library(reconsim_cli STATIC
   cli/EvalCommand.cpp
   cli/SweepCommand.cpp
   cli/ModelArguments.cpp
-  cli/ModelJson.cpp)
+  cli/ModelJson.cpp
+  cli/RunCommand.cpp)
 target_include_directories(reconsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(reconsim_cli PUBLIC reconsim_io nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(reconsim_cli PUBLIC reconsim_io reconsim_script nlohmann_json::nlohmann_json
+                      CLI11::CLI11)
 
 add_executable(reconsim main.cpp)
 target_link_libraries(reconsim PRIVATE reconsim_cli)

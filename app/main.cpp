@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   reconsim::add_convert_command(app, status);
   reconsim::add_eval_command(app, status);
   reconsim::add_sweep_command(app, status);
+  reconsim::add_run_command(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

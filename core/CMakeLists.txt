@@ -11,3 +11,19 @@ add_library(reconsim_io ${RECONSIM_IO_SOURCES})
 target_include_directories(reconsim_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reconsim_io PUBLIC reconsim_model)
 target_precompile_headers(reconsim_io REUSE_FROM reconsim_model)
+
+# reconsim_surgery: undoable operations on a model and the procedure log (model only).
+file(GLOB RECONSIM_SURGERY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/surgery/*.cpp)
+add_library(reconsim_surgery ${RECONSIM_SURGERY_SOURCES})
+target_include_directories(reconsim_surgery PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(reconsim_surgery PUBLIC reconsim_model)
+
+# reconsim_script: Lua 5.4 bindings and the sandboxed runner. Lua built as C++
+# (Debian's lua5.4-c++) so that Lua errors unwind C++ frames properly.
+find_path(LUA_INCLUDE_DIR lua.h PATH_SUFFIXES lua5.4 REQUIRED)
+find_library(LUA_CXX_LIBRARY NAMES lua5.4-c++ REQUIRED)
+file(GLOB RECONSIM_SCRIPT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/script/*.cpp)
+add_library(reconsim_script ${RECONSIM_SCRIPT_SOURCES})
+target_include_directories(reconsim_script PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(reconsim_script PRIVATE ${LUA_INCLUDE_DIR})
+target_link_libraries(reconsim_script PUBLIC reconsim_io PRIVATE ${LUA_CXX_LIBRARY})

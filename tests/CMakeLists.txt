@@ -21,6 +21,8 @@ endfunction()
 reconsim_add_test_suite(model reconsim_model)
 reconsim_add_test_suite(io reconsim_io)
 reconsim_add_test_suite(engine reconsim_io)
+reconsim_add_test_suite(script reconsim_script)
+reconsim_add_test_suite(surgery reconsim_surgery reconsim_io)
 
 # The command-line program, run as a user runs it.
 if(TARGET reconsim)
@@ -32,6 +34,18 @@ if(TARGET reconsim)
   target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_dependencies(test_cli reconsim)
   gtest_discover_tests(test_cli TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cli")
+endif()
+
+# Lua scripts in tests/lua/, each run by the program as a user runs it; a script
+# fails its test by raising an error. arg[1] is its output folder.
+if(TARGET reconsim)
+  file(GLOB lua_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lua/*.lua)
+  foreach(script ${lua_tests})
+    get_filename_component(name ${script} NAME_WE)
+    set(out ${CMAKE_CURRENT_BINARY_DIR}/lua_out/${name})
+    add_test(NAME lua.${name} COMMAND reconsim run ${script} --out ${out} -- ${out})
+    set_tests_properties(lua.${name} PROPERTIES LABELS "lua")
+  endforeach()
 endif()
 
 # Benchmarks run once, briefly, so that they keep working; their figures are read

@@ -11,6 +11,7 @@ void add_check_command(CLI::App& app, int& status);
 void add_convert_command(CLI::App& app, int& status);
 void add_eval_command(CLI::App& app, int& status);
 void add_sweep_command(CLI::App& app, int& status);
+void add_run_command(CLI::App& app, int& status);
 
 // Prints an error the way compilers do; used by every command.
 void print_error(const std::exception& error);

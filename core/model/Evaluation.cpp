@@ -18,6 +18,14 @@ void prepare(const Model& model, State& state) {
 void solve_muscle(const Model& model, int m, State& state) {
   const double length = length_and_moment_arms(
       model, m, state, &state.moment_arms[static_cast<std::size_t>(m) * state.q.size()]);
+  if (model.muscles[m].tenotomized) {
+    // A cut tendon carries nothing: no force, whatever the length.
+    MuscleTendonEquilibrium cut;
+    cut.muscle_tendon_length = length;
+    cut.slack = true;
+    state.muscles[m] = cut;
+    return;
+  }
   state.muscles[m] = solve_isometric(MuscleTendonParameters::of(model, m), length);
 }
 

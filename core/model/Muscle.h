@@ -65,6 +65,9 @@ struct Muscle {
   // Numbers the files carry that the model does not use, kept so that nothing is
   // lost (the 1990 default muscle's `tendon_stress@max_force`, `tendon_elastic_modulus`).
   std::vector<std::pair<std::string, double>> extra_parameters;
+  // Cut by a tenotomy (core/surgery): the muscle keeps its path, length and moment
+  // arms but carries no force. Not part of the SIMM files.
+  bool tenotomized = false;
 
   const std::optional<double>& parameter(MuscleParameter p) const {
     return parameters[static_cast<int>(p)];

@@ -1,0 +1,41 @@
+#include <filesystem>
+#include <iostream>
+
+#include "cli/Commands.h"
+#include "cli/ResourcePaths.h"
+#include "script/ScriptRunner.h"
+
+namespace reconsim {
+
+void add_run_command(CLI::App& app, int& status) {
+  auto* command = app.add_subcommand(
+      "run", "Run a Lua surgery script headless (sandboxed; see docs/lua-api.md)");
+  struct Options {
+    std::string script, out = "out";
+    double timeout = 60.0;
+    double max_memory_mb = 1024.0;
+    std::vector<std::string> arguments;
+  };
+  auto o = std::make_shared<Options>();
+  command->add_option("SCRIPT", o->script, "the Lua script")->required();
+  command->add_option("--out", o->out, "the folder the script may write into (default: out)");
+  command->add_option("--timeout", o->timeout, "stop the script after this many seconds")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--max-memory", o->max_memory_mb, "the script's memory limit in MB")
+      ->check(CLI::PositiveNumber);
+  command->add_option("ARGS", o->arguments, "after --: the script's arguments (its arg table)");
+  command->callback([o, &status] {
+    ScriptOptions options;
+    options.output_dir = o->out;
+    options.timeout_seconds = o->timeout;
+    options.max_memory_bytes = static_cast<std::size_t>(o->max_memory_mb * 1024 * 1024);
+    options.arguments = o->arguments;
+    options.default_model = default_model_path();
+    options.read_dirs = {(std::filesystem::path(resource_dir()) / "models").string()};
+    const ScriptResult result = ScriptRunner(options).run_file(o->script);
+    if (!result.ok) std::cerr << result.error << "\n";
+    status = result.ok ? 0 : 1;
+  });
+}
+
+}  // namespace reconsim

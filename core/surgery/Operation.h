@@ -1,0 +1,204 @@
+// Surgical edits of a model (issue 4, part 1): each one a value with its
+// parameters, validated against the model before anything changes, and written out
+// as one line of the Lua procedure API (core/script binds the same names).
+//
+// Units: every number an operation holds is SI (metres, newtons, radians), as the
+// model is. Only the Lua text uses degrees, where the Lua API does: pennation
+// angles, rotational coordinates' range limits and the constants of rotation dofs.
+// Kinematic function knots are written in SI (radians, metres), as stored.
+// Muscles, segments, coordinates, joints and functions are named; point and knot
+// indices are 0-based here and 1-based in Lua.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "model/Model.h"
+
+namespace reconsim {
+
+// Set one of a muscle's own parameters (it then no longer inherits it).
+// max_force > 0, optimal_fiber_length > 0, tendon_slack_length > 0,
+// pennation_angle in [0, pi/2), activation in [0, 1], max_contraction_velocity > 0.
+// Lua: m:muscle("SOL").max_force = 4000   (pennation_angle in degrees)
+struct SetMuscleParameter {
+  std::string muscle;
+  MuscleParameter parameter = MuscleParameter::MaxForce;
+  double value = 0.0;
+};
+
+enum class LengthUnit {
+  Metres,   // new = old + amount
+  Percent,  // new = old * (1 + amount / 100)
+};
+
+// Lengthen (amount > 0) or shorten (amount < 0) a tendon: its slack length, the
+// inherited value when the muscle sets none. The result must stay > 0.
+// Lua: m:lengthen_tendon("SOL", 0.01)   m:shorten_tendon("SOL", 0.01)
+//      m:lengthen_tendon_percent("SOL", 5)   m:shorten_tendon_percent("SOL", 5)
+struct ChangeTendonLength {
+  std::string muscle;
+  double amount = 0.0;
+  LengthUnit unit = LengthUnit::Metres;
+};
+
+// Adaptation of the fibers (section 2.6): change the optimal fiber length the same
+// way. The result must stay > 0.
+// Lua: m:change_fiber_length("SOL", -0.005)   m:change_fiber_length_percent("SOL", -10)
+struct ChangeFiberLength {
+  std::string muscle;
+  double amount = 0.0;
+  LengthUnit unit = LengthUnit::Metres;
+};
+
+// Cut a muscle's tendon (it then carries no force), or repair it. Cutting a cut
+// muscle or repairing an intact one is an error.
+// Lua: m:tenotomy("GRA")   m:reverse_tenotomy("GRA")
+struct Tenotomy {
+  std::string muscle;
+  bool cut = true;
+};
+
+// Insert a point before index `index` (0..point count; the count appends). The new
+// point has no ranges.
+// Lua: m:add_point("SOL", 2, {segment = "tibia", point = {x, y, z}})
+struct AddPathPoint {
+  std::string muscle;
+  int index = 0;
+  std::string segment;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+};
+
+// Lua: m:move_point("SOL", 2, {x, y, z})
+struct MovePathPoint {
+  std::string muscle;
+  int index = 0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+};
+
+// A path keeps at least 2 points, and its ends have no ranges.
+// Lua: m:delete_point("SOL", 2)
+struct DeletePathPoint {
+  std::string muscle;
+  int index = 0;
+};
+
+// The point keeps its position numbers, now in the new segment's frame.
+// Lua: m:set_point_segment("SOL", 2, "femur")
+struct SetPointSegment {
+  std::string muscle;
+  int index = 0;
+  std::string segment;
+};
+
+// The point counts only while `coordinate` is in [min, max] (SI; min <= max):
+// replaces the point's range on that coordinate, or adds one. Not on a path's
+// first or last point.
+// Lua: m:set_point_range("RF", 2, "knee_angle", -171.9, -83.7)   (degrees if rotational)
+struct SetPointRange {
+  std::string muscle;
+  int index = 0;
+  std::string coordinate;
+  double min = 0.0;
+  double max = 0.0;
+};
+
+// Removes the point's range on `coordinate`, or all its ranges when it is empty.
+// Lua: m:clear_point_range("RF", 2)   m:clear_point_range("RF", 2, "knee_angle")
+struct ClearPointRange {
+  std::string muscle;
+  int index = 0;
+  std::string coordinate;
+};
+
+// Tendon transfer: move the listed points (no indices: the insertion, the last
+// point) to `segment`, at `positions` (one per point, in the segment's frame).
+// Lua: m:transfer("TIBPOST", {segment = "calcn", point = {0.12, 0.02, 0}})
+//      m:transfer("RF", {segment = "tibia", points = {3, 4}, positions = {{...}, {...}}})
+struct TendonTransfer {
+  std::string muscle;
+  std::string segment;
+  std::vector<int> points;  // empty: the insertion
+  std::vector<Eigen::Vector3d> positions;
+};
+
+// Back to the muscle's definition as loaded (the session's original model).
+// Lua: m:restore_muscle("SOL")
+struct RestoreMuscle {
+  std::string muscle;
+};
+
+// Kinematic function knots (SI). x must stay strictly increasing; at least 2 knots.
+// Lua: m:move_function_point("f1", 3, x, y)   m:add_function_point("f1", x, y)
+//      m:delete_function_point("f1", 3)
+struct MoveFunctionPoint {
+  std::string function;
+  int index = 0;
+  double x = 0.0;
+  double y = 0.0;
+};
+struct AddFunctionPoint {
+  std::string function;
+  double x = 0.0;
+  double y = 0.0;
+};
+struct DeleteFunctionPoint {
+  std::string function;
+  int index = 0;
+};
+
+// The constant of one term of a joint's dof (kTx..kR3; the term must be a constant).
+// Lua: m:set_joint_constant("knee", "tx", 1, 0.0)   (degrees for r1, r2, r3)
+struct SetJointConstant {
+  std::string joint;
+  int dof = kTx;
+  int term = 0;
+  double value = 0.0;
+};
+
+// A joint's rotation axis (0, 1, 2 for r1, r2, r3), stored normalized; not zero.
+// Lua: m:set_joint_axis("ankle", "r1", {x, y, z})
+struct SetJointAxis {
+  std::string joint;
+  int axis = 0;
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();
+};
+
+using Operation =
+    std::variant<SetMuscleParameter, ChangeTendonLength, ChangeFiberLength, Tenotomy,
+                 AddPathPoint, MovePathPoint, DeletePathPoint, SetPointSegment, SetPointRange,
+                 ClearPointRange, TendonTransfer, RestoreMuscle, MoveFunctionPoint,
+                 AddFunctionPoint, DeleteFunctionPoint, SetJointConstant, SetJointAxis>;
+
+// Throws std::invalid_argument with a message for the user when `op` cannot be
+// applied to `model` (`original` is needed by RestoreMuscle).
+void validate(const Model& model, const Model& original, const Operation& op);
+
+// Validates, then applies. On an error the model is unchanged.
+void apply_operation(Model& model, const Model& original, const Operation& op);
+
+// What an operation replaces: the whole muscle, joint or kinematic function it
+// edits (by index; operations never add or remove muscles, joints or functions).
+struct ModelPart {
+  enum class Kind { Muscle, Joint, Function };
+  Kind kind = Kind::Muscle;
+  int index = -1;
+};
+ModelPart part_changed_by(const Model& model, const Operation& op);  // after validate()
+
+// The operation as one line of Lua on the model object `m`, no newline
+// (`m:lengthen_tendon("SOL", 0.01)`). `model` gives coordinate kinds for units.
+std::string to_lua(const Model& model, const Operation& op);
+
+// Numbers as the procedure prints them: the shortest text that reads back
+// (as Lua's tonumber does) as exactly `value`.
+std::string lua_number(double value);
+// An angle in radians as degrees: the shortest text t with
+// degrees_to_radians(tonumber(t)) == radians, when there is one among the doubles
+// next to the exact conversion (always for an angle that came from degrees);
+// otherwise the nearest degrees at 17 significant digits.
+std::string lua_degrees(double radians);
+
+}  // namespace reconsim

@@ -1,0 +1,79 @@
+#include "surgery/SurgerySession.h"
+
+#include <stdexcept>
+#include <utility>
+
+namespace reconsim {
+
+SurgerySession::SurgerySession(Model original)
+    : original_(std::move(original)), current_(original_) {}
+
+void SurgerySession::apply(const Operation& op) {
+  validate(current_, original_, op);
+  const ModelPart part = part_changed_by(current_, op);
+  Done done{op, part, Muscle{}};
+  switch (part.kind) {
+    case ModelPart::Kind::Muscle: done.before = current_.muscles[part.index]; break;
+    case ModelPart::Kind::Joint: done.before = current_.joints[part.index]; break;
+    case ModelPart::Kind::Function: done.before = current_.functions[part.index]; break;
+  }
+  apply_operation(current_, original_, op);
+  done_.push_back(std::move(done));
+  undone_.clear();
+}
+
+void SurgerySession::restore(const Done& done) {
+  switch (done.part.kind) {
+    case ModelPart::Kind::Muscle:
+      current_.muscles[done.part.index] = std::get<Muscle>(done.before);
+      break;
+    case ModelPart::Kind::Joint:
+      current_.joints[done.part.index] = std::get<Joint>(done.before);
+      break;
+    case ModelPart::Kind::Function:
+      current_.functions[done.part.index] = std::get<KinematicFunction>(done.before);
+      break;
+  }
+}
+
+void SurgerySession::undo() {
+  if (done_.empty()) throw std::logic_error("nothing to undo");
+  restore(done_.back());
+  undone_.push_back(std::move(done_.back().op));
+  done_.pop_back();
+}
+
+void SurgerySession::redo() {
+  if (undone_.empty()) throw std::logic_error("nothing to redo");
+  std::vector<Operation> rest = std::move(undone_);
+  Operation op = std::move(rest.back());
+  rest.pop_back();
+  try {
+    apply(op);  // clears undone_
+  } catch (...) {
+    rest.push_back(std::move(op));
+    undone_ = std::move(rest);
+    throw;
+  }
+  undone_ = std::move(rest);
+}
+
+std::vector<Operation> SurgerySession::operations() const {
+  std::vector<Operation> ops;
+  ops.reserve(done_.size());
+  for (const Done& d : done_) ops.push_back(d.op);
+  return ops;
+}
+
+std::string SurgerySession::procedure() const {
+  std::string name = original_.name;  // kept on the comment's line
+  for (char& c : name) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  std::string text = "-- ReconSim procedure on model \"" + name + "\" (" +
+                     std::to_string(done_.size()) + " operations)\n";
+  for (const Done& d : done_) text += to_lua(current_, d.op) + "\n";
+  return text;
+}
+
+}  // namespace reconsim
