@@ -26,4 +26,4 @@ file(GLOB RECONSIM_SCRIPT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(reconsim_script ${RECONSIM_SCRIPT_SOURCES})
 target_include_directories(reconsim_script PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(reconsim_script PRIVATE ${LUA_INCLUDE_DIR})
-target_link_libraries(reconsim_script PUBLIC reconsim_io PRIVATE ${LUA_CXX_LIBRARY})
+target_link_libraries(reconsim_script PUBLIC reconsim_io reconsim_surgery PRIVATE ${LUA_CXX_LIBRARY})

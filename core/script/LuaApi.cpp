@@ -17,6 +17,7 @@
 #include "model/Sweep.h"
 #include "model/Units.h"
 #include "script/ScriptRunner.h"
+#include "surgery/SurgerySession.h"
 
 namespace reconsim {
 
@@ -26,20 +27,27 @@ const char* const kModelType = "reconsim.Model";
 const char* const kMuscleType = "reconsim.Muscle";
 
 // A model as scripts hold it: the description and a pose, evaluated when asked.
+// Edits go through a SurgerySession, so they can be undone and written out as a
+// procedure that replays them.
 struct ScriptModel {
-  Model model;
+  SurgerySession session;
   State state;
   bool evaluated = false;
 
-  explicit ScriptModel(Model m) : model(std::move(m)), state(model) {}
+  explicit ScriptModel(Model m) : session(std::move(m)), state(session.model()) {}
+  const Model& model() const { return session.model(); }
   State& evaluated_state() {
     if (!evaluated) {
-      evaluate_pose(model, state);
+      evaluate_pose(model(), state);
       evaluated = true;
     }
     return state;
   }
   void changed() { evaluated = false; }
+  void apply(const Operation& op) {
+    session.apply(op);
+    changed();
+  }
 };
 
 using ModelHandle = std::shared_ptr<ScriptModel>;
@@ -69,7 +77,7 @@ ModelHandle& check_model(lua_State* L, int index) {
 }
 
 int muscle_index(const MuscleHandle& h) {
-  const int m = h.model->model.find_muscle(h.name);
+  const int m = h.model->model().find_muscle(h.name);
   if (m < 0) throw std::runtime_error("expired muscle: " + h.name + " is no longer in the model");
   return m;
 }
@@ -274,8 +282,8 @@ int write_json(lua_State* L) {
 // ---- Model ------------------------------------------------------------------
 
 void set_coordinate(ScriptModel& m, const std::string& name, double value) {
-  const int c = coordinate_index(m.model, name);
-  const Coordinate& coordinate = m.model.coordinates[c];
+  const int c = coordinate_index(m.model(), name);
+  const Coordinate& coordinate = m.model().coordinates[c];
   const double si = from_user(coordinate, value);
   if (coordinate.clamped &&
       (si < coordinate.range_min - 1e-12 || si > coordinate.range_max + 1e-12)) {
@@ -310,15 +318,15 @@ int model_set(lua_State* L) {
 
 int model_get(lua_State* L) {
   ScriptModel& m = *check_model(L, 1);
-  const int c = coordinate_index(m.model, luaL_checkstring(L, 2));
-  lua_pushnumber(L, to_user(m.model.coordinates[c], m.state.q[c]));
+  const int c = coordinate_index(m.model(), luaL_checkstring(L, 2));
+  lua_pushnumber(L, to_user(m.model().coordinates[c], m.state.q[c]));
   return 1;
 }
 
 int model_muscle(lua_State* L) {
   ModelHandle& m = check_model(L, 1);
   const std::string name = luaL_checkstring(L, 2);
-  muscle_by_name(m->model, name);
+  muscle_by_name(m->model(), name);
   push_muscle(L, m, name);
   return 1;
 }
@@ -333,7 +341,7 @@ void push_names(lua_State* L, const Names& names) {
 }
 
 int model_muscles(lua_State* L) {
-  const Model& model = check_model(L, 1)->model;
+  const Model& model = check_model(L, 1)->model();
   std::vector<std::string> names;
   for (const Muscle& muscle : model.muscles) names.push_back(muscle.name);
   push_names(L, names);
@@ -341,7 +349,7 @@ int model_muscles(lua_State* L) {
 }
 
 int model_groups(lua_State* L) {
-  const Model& model = check_model(L, 1)->model;
+  const Model& model = check_model(L, 1)->model();
   std::vector<std::string> names;
   for (const MuscleGroup& g : model.groups) names.push_back(g.name);
   push_names(L, names);
@@ -349,7 +357,7 @@ int model_groups(lua_State* L) {
 }
 
 int model_group(lua_State* L) {
-  const Model& model = check_model(L, 1)->model;
+  const Model& model = check_model(L, 1)->model();
   const std::string name = luaL_checkstring(L, 2);
   const int g = model.find_group(name);
   if (g < 0) throw std::runtime_error("unknown muscle group '" + name + "'");
@@ -360,7 +368,7 @@ int model_group(lua_State* L) {
 }
 
 int model_coordinates(lua_State* L) {
-  const Model& model = check_model(L, 1)->model;
+  const Model& model = check_model(L, 1)->model();
   std::vector<std::string> names;
   for (const Coordinate& c : model.coordinates) names.push_back(c.name);
   push_names(L, names);
@@ -394,8 +402,8 @@ Selection select_muscles(lua_State* L, const Model& model, int index) {
 
 int model_moment(lua_State* L) {
   ScriptModel& m = *check_model(L, 1);
-  const int c = coordinate_index(m.model, luaL_checkstring(L, 2));
-  const Selection s = select_muscles(L, m.model, 3);
+  const int c = coordinate_index(m.model(), luaL_checkstring(L, 2));
+  const Selection s = select_muscles(L, m.model(), 3);
   lua_pushnumber(L, total_moment(m.evaluated_state(), s.muscles, c,
                                  ForcePart::ActivePlusPassive, s.direction));
   return 1;
@@ -414,9 +422,9 @@ int model_sweep(lua_State* L) {
   ScriptModel& m = *check_model(L, 1);
   luaL_checktype(L, 2, LUA_TTABLE);
   if (lua_getfield(L, 2, "coord") != LUA_TSTRING) luaL_error(L, "sweep{...} needs coord = NAME");
-  const int c = coordinate_index(m.model, lua_tostring(L, -1));
+  const int c = coordinate_index(m.model(), lua_tostring(L, -1));
   lua_pop(L, 1);
-  const Coordinate& swept = m.model.coordinates[c];
+  const Coordinate& swept = m.model().coordinates[c];
   SweepRequest request;
   request.coordinate = c;
   request.from = from_user(swept, number_field(L, 2, "from"));
@@ -429,22 +437,22 @@ int model_sweep(lua_State* L) {
   if (!q) throw std::runtime_error("unknown quantity '" + quantity + "'");
   request.quantity = *q;
   if (lua_getfield(L, 2, "moment_coord") == LUA_TSTRING) {
-    request.moment_coordinate = coordinate_index(m.model, lua_tostring(L, -1));
+    request.moment_coordinate = coordinate_index(m.model(), lua_tostring(L, -1));
   }
   lua_pop(L, 1);
   Selection s;
   if (lua_getfield(L, 2, "group") == LUA_TSTRING) {
-    s = select_muscles(L, m.model, lua_gettop(L));
+    s = select_muscles(L, m.model(), lua_gettop(L));
   } else if (lua_getfield(L, 2, "muscles") == LUA_TTABLE) {
-    s = select_muscles(L, m.model, lua_gettop(L));
+    s = select_muscles(L, m.model(), lua_gettop(L));
   } else {
     luaL_error(L, "sweep{...} needs muscles = {...} or group = NAME");
   }
   request.muscles = s.muscles;
   request.direction = s.direction;
-  const SweepResult each = sweep(m.model, m.state, request);
+  const SweepResult each = sweep(m.model(), m.state, request);
   request.sum = true;
-  const SweepResult summed = sweep(m.model, m.state, request);
+  const SweepResult summed = sweep(m.model(), m.state, request);
 
   lua_createtable(L, 0, 3);
   // x in the script's own units, counted from `from` by `step` as the script wrote
@@ -472,7 +480,7 @@ int model_sweep(lua_State* L) {
       lua_pushnumber(L, each.curves[k][i]);
       lua_rawseti(L, -2, static_cast<lua_Integer>(i + 1));
     }
-    lua_setfield(L, -2, m.model.muscles[request.muscles[k]].name.c_str());
+    lua_setfield(L, -2, m.model().muscles[request.muscles[k]].name.c_str());
   }
   lua_setfield(L, -2, "curves");
   return 1;
@@ -482,16 +490,196 @@ int model_save(lua_State* L) {
   ScriptModel& m = *check_model(L, 1);
   const std::string folder = ScriptSandbox::of(L).writable(luaL_checkstring(L, 2));
   const std::string name = luaL_optstring(L, 3, "model");
-  save_model(m.model, folder, name, /*overwrite=*/true);
+  save_model(m.model(), folder, name, /*overwrite=*/true);
   return 0;
 }
 
 int model_tostring(lua_State* L) {
-  const Model& model = check_model(L, 1)->model;
+  const Model& model = check_model(L, 1)->model();
   lua_pushfstring(L, "reconsim.Model(%s: %d muscles)",
                   model.name.empty() ? "unnamed" : model.name.c_str(),
                   static_cast<int>(model.muscles.size()));
   return 1;
+}
+
+
+// ---- surgery: each edit is an operation of the session -----------------------
+
+Eigen::Vector3d vector3(lua_State* L, int index, const char* what) {
+  index = lua_absindex(L, index);
+  if (!lua_istable(L, index) || luaL_len(L, index) != 3) {
+    luaL_error(L, "%s must be a table of 3 numbers {x, y, z}", what);
+  }
+  Eigen::Vector3d v;
+  for (int i = 0; i < 3; ++i) {
+    lua_geti(L, index, i + 1);
+    if (!lua_isnumber(L, -1)) luaL_error(L, "%s must be a table of 3 numbers {x, y, z}", what);
+    v[i] = lua_tonumber(L, -1);
+    lua_pop(L, 1);
+  }
+  return v;
+}
+
+// A 1-based point or knot index from Lua, 0-based for C++.
+int index_argument(lua_State* L, int arg) {
+  return static_cast<int>(luaL_checkinteger(L, arg)) - 1;
+}
+
+template <class Op>
+int apply_and_return(lua_State* L, const Op& op) {
+  check_model(L, 1)->apply(op);
+  return 0;
+}
+
+int change_tendon(lua_State* L, double sign, LengthUnit unit) {
+  return apply_and_return(
+      L, ChangeTendonLength{luaL_checkstring(L, 2), sign * luaL_checknumber(L, 3), unit});
+}
+int model_lengthen_tendon(lua_State* L) { return change_tendon(L, +1, LengthUnit::Metres); }
+int model_shorten_tendon(lua_State* L) { return change_tendon(L, -1, LengthUnit::Metres); }
+int model_lengthen_tendon_percent(lua_State* L) { return change_tendon(L, +1, LengthUnit::Percent); }
+int model_shorten_tendon_percent(lua_State* L) { return change_tendon(L, -1, LengthUnit::Percent); }
+int model_change_fiber_length(lua_State* L) {
+  return apply_and_return(
+      L, ChangeFiberLength{luaL_checkstring(L, 2), luaL_checknumber(L, 3), LengthUnit::Metres});
+}
+int model_change_fiber_length_percent(lua_State* L) {
+  return apply_and_return(
+      L, ChangeFiberLength{luaL_checkstring(L, 2), luaL_checknumber(L, 3), LengthUnit::Percent});
+}
+int model_tenotomy(lua_State* L) { return apply_and_return(L, Tenotomy{luaL_checkstring(L, 2), true}); }
+int model_reverse_tenotomy(lua_State* L) {
+  return apply_and_return(L, Tenotomy{luaL_checkstring(L, 2), false});
+}
+
+std::string string_field(lua_State* L, int table, const char* key, const char* what) {
+  if (lua_getfield(L, table, key) != LUA_TSTRING) luaL_error(L, "%s needs %s = NAME", what, key);
+  std::string value = lua_tostring(L, -1);
+  lua_pop(L, 1);
+  return value;
+}
+
+int model_add_point(lua_State* L) {
+  luaL_checktype(L, 4, LUA_TTABLE);
+  AddPathPoint op{luaL_checkstring(L, 2), index_argument(L, 3),
+                  string_field(L, 4, "segment", "add_point"), {}};
+  lua_getfield(L, 4, "point");
+  op.position = vector3(L, -1, "point");
+  lua_pop(L, 1);
+  return apply_and_return(L, op);
+}
+int model_move_point(lua_State* L) {
+  return apply_and_return(L, MovePathPoint{luaL_checkstring(L, 2), index_argument(L, 3),
+                                           vector3(L, 4, "the position")});
+}
+int model_delete_point(lua_State* L) {
+  return apply_and_return(L, DeletePathPoint{luaL_checkstring(L, 2), index_argument(L, 3)});
+}
+int model_set_point_segment(lua_State* L) {
+  return apply_and_return(L, SetPointSegment{luaL_checkstring(L, 2), index_argument(L, 3),
+                                             luaL_checkstring(L, 4)});
+}
+int model_set_point_range(lua_State* L) {
+  ScriptModel& m = *check_model(L, 1);
+  const std::string coordinate = luaL_checkstring(L, 4);
+  const Coordinate& c = m.model().coordinates[coordinate_index(m.model(), coordinate)];
+  return apply_and_return(
+      L, SetPointRange{luaL_checkstring(L, 2), index_argument(L, 3), coordinate,
+                       from_user(c, luaL_checknumber(L, 5)), from_user(c, luaL_checknumber(L, 6))});
+}
+int model_clear_point_range(lua_State* L) {
+  return apply_and_return(L, ClearPointRange{luaL_checkstring(L, 2), index_argument(L, 3),
+                                             luaL_optstring(L, 4, "")});
+}
+
+// m:transfer("TIBPOST", {segment = "calcn", point = {x, y, z}}) moves the insertion;
+// {segment =, points = {3, 4}, positions = {{...}, {...}}} moves the listed points.
+int model_transfer(lua_State* L) {
+  luaL_checktype(L, 3, LUA_TTABLE);
+  TendonTransfer op{luaL_checkstring(L, 2), string_field(L, 3, "segment", "transfer"), {}, {}};
+  if (lua_getfield(L, 3, "point") == LUA_TTABLE) {
+    op.positions.push_back(vector3(L, -1, "point"));
+    lua_pop(L, 1);
+  } else {
+    lua_pop(L, 1);
+    if (lua_getfield(L, 3, "points") != LUA_TTABLE || lua_getfield(L, 3, "positions") != LUA_TTABLE) {
+      luaL_error(L, "transfer needs point = {x, y, z}, or points = {...} and positions = {...}");
+    }
+    const lua_Integer n = luaL_len(L, -2);
+    if (luaL_len(L, -1) != n) luaL_error(L, "transfer needs one position per point");
+    for (lua_Integer i = 1; i <= n; ++i) {
+      lua_geti(L, -2, i);
+      op.points.push_back(static_cast<int>(luaL_checkinteger(L, -1)) - 1);
+      lua_pop(L, 1);
+      lua_geti(L, -1, i);
+      op.positions.push_back(vector3(L, -1, "positions[i]"));
+      lua_pop(L, 1);
+    }
+    lua_pop(L, 2);
+  }
+  return apply_and_return(L, op);
+}
+int model_restore_muscle(lua_State* L) {
+  return apply_and_return(L, RestoreMuscle{luaL_checkstring(L, 2)});
+}
+int model_move_function_point(lua_State* L) {
+  return apply_and_return(L, MoveFunctionPoint{luaL_checkstring(L, 2), index_argument(L, 3),
+                                               luaL_checknumber(L, 4), luaL_checknumber(L, 5)});
+}
+int model_add_function_point(lua_State* L) {
+  return apply_and_return(
+      L, AddFunctionPoint{luaL_checkstring(L, 2), luaL_checknumber(L, 3), luaL_checknumber(L, 4)});
+}
+int model_delete_function_point(lua_State* L) {
+  return apply_and_return(L, DeleteFunctionPoint{luaL_checkstring(L, 2), index_argument(L, 3)});
+}
+
+int dof_argument(lua_State* L, int arg) {
+  const std::string name = luaL_checkstring(L, arg);
+  for (int dof = 0; dof < kDofCount; ++dof) {
+    if (name == dof_name(dof)) return dof;
+  }
+  return luaL_error(L, "'%s' is not one of tx, ty, tz, r1, r2, r3", name.c_str());
+}
+
+int model_set_joint_constant(lua_State* L) {
+  const int dof = dof_argument(L, 3);
+  const double value = luaL_checknumber(L, 5);
+  return apply_and_return(
+      L, SetJointConstant{luaL_checkstring(L, 2), dof, index_argument(L, 4),
+                          Joint::is_rotation(dof) ? degrees_to_radians(value) : value});
+}
+int model_set_joint_axis(lua_State* L) {
+  const int dof = dof_argument(L, 3);
+  if (!Joint::is_rotation(dof)) luaL_error(L, "an axis belongs to r1, r2 or r3");
+  return apply_and_return(
+      L, SetJointAxis{luaL_checkstring(L, 2), dof - kR1, vector3(L, 4, "the axis")});
+}
+
+int model_undo(lua_State* L) {
+  ScriptModel& m = *check_model(L, 1);
+  if (!m.session.can_undo()) throw std::runtime_error("nothing to undo");
+  m.session.undo();
+  m.changed();
+  return 0;
+}
+int model_redo(lua_State* L) {
+  ScriptModel& m = *check_model(L, 1);
+  if (!m.session.can_redo()) throw std::runtime_error("nothing to redo");
+  m.session.redo();
+  m.changed();
+  return 0;
+}
+int model_procedure(lua_State* L) {
+  const std::string text = check_model(L, 1)->session.procedure();
+  lua_pushlstring(L, text.data(), text.size());
+  return 1;
+}
+int model_save_procedure(lua_State* L) {
+  const std::string path = ScriptSandbox::of(L).writable(luaL_checkstring(L, 2));
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  write_file_atomically(path, check_model(L, 1)->session.procedure());
+  return 0;
 }
 
 // ---- Muscle -------------------------------------------------------------------
@@ -523,14 +711,14 @@ int muscle_passive_force(lua_State* L) {
 int muscle_moment_arm(lua_State* L) {
   MuscleHandle& h = check_muscle(L, 1);
   const int m = muscle_index(h);
-  const int c = coordinate_index(h.model->model, luaL_checkstring(L, 2));
+  const int c = coordinate_index(h.model->model(), luaL_checkstring(L, 2));
   lua_pushnumber(L, h.model->evaluated_state().moment_arm(m, c));
   return 1;
 }
 int muscle_moment(lua_State* L) {
   MuscleHandle& h = check_muscle(L, 1);
   const int m = muscle_index(h);
-  const int c = coordinate_index(h.model->model, luaL_checkstring(L, 2));
+  const int c = coordinate_index(h.model->model(), luaL_checkstring(L, 2));
   lua_pushnumber(L, reconsim::muscle_moment(h.model->evaluated_state(), m, c));
   return 1;
 }
@@ -564,7 +752,7 @@ int muscle_index_metamethod(lua_State* L) {
     return 1;
   }
   if (const ParameterProperty* p = find_property(key)) {
-    lua_pushnumber(L, h.model->model.parameter(m, p->parameter) * p->per_si);
+    lua_pushnumber(L, h.model->model().parameter(m, p->parameter) * p->per_si);
     return 1;
   }
   luaL_getmetatable(L, kMuscleType);
@@ -602,8 +790,11 @@ int muscle_newindex_metamethod(lua_State* L) {
   if (!lua_isnumber(L, 3)) luaL_error(L, "%s must be a number", key.c_str());
   const double value = lua_tonumber(L, 3);
   check_parameter(p->parameter, value);
-  h.model->model.muscles[m].parameter(p->parameter) = value / p->per_si;
-  h.model->changed();
+  (void)m;
+  h.model->apply(SetMuscleParameter{h.name, p->parameter,
+                                    p->parameter == MuscleParameter::PennationAngle
+                                        ? degrees_to_radians(value)
+                                        : value});
   return 0;
 }
 
@@ -640,6 +831,31 @@ const luaL_Reg kModelMethods[] = {
     {"moment", protect<model_moment>},
     {"sweep", protect<model_sweep>},
     {"save", protect<model_save>},
+    {"lengthen_tendon", protect<model_lengthen_tendon>},
+    {"shorten_tendon", protect<model_shorten_tendon>},
+    {"lengthen_tendon_percent", protect<model_lengthen_tendon_percent>},
+    {"shorten_tendon_percent", protect<model_shorten_tendon_percent>},
+    {"change_fiber_length", protect<model_change_fiber_length>},
+    {"change_fiber_length_percent", protect<model_change_fiber_length_percent>},
+    {"tenotomy", protect<model_tenotomy>},
+    {"reverse_tenotomy", protect<model_reverse_tenotomy>},
+    {"add_point", protect<model_add_point>},
+    {"move_point", protect<model_move_point>},
+    {"delete_point", protect<model_delete_point>},
+    {"set_point_segment", protect<model_set_point_segment>},
+    {"set_point_range", protect<model_set_point_range>},
+    {"clear_point_range", protect<model_clear_point_range>},
+    {"transfer", protect<model_transfer>},
+    {"restore_muscle", protect<model_restore_muscle>},
+    {"move_function_point", protect<model_move_function_point>},
+    {"add_function_point", protect<model_add_function_point>},
+    {"delete_function_point", protect<model_delete_function_point>},
+    {"set_joint_constant", protect<model_set_joint_constant>},
+    {"set_joint_axis", protect<model_set_joint_axis>},
+    {"undo", protect<model_undo>},
+    {"redo", protect<model_redo>},
+    {"procedure", protect<model_procedure>},
+    {"save_procedure", protect<model_save_procedure>},
     {nullptr, nullptr}};
 
 const luaL_Reg kMuscleMethods[] = {

@@ -103,7 +103,7 @@ TEST_F(Cli, InfoPrintsText) {
 }
 
 TEST_F(Cli, EveryCommandHasHelp) {
-  for (const char* command : {"", "info ", "check ", "convert ", "eval ", "sweep "}) {
+  for (const char* command : {"", "info ", "check ", "convert ", "eval ", "sweep ", "run "}) {
     const CommandResult r = run(std::string(command) + "--help");
     EXPECT_EQ(r.status, 0) << command;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << command << r.out;
@@ -235,6 +235,37 @@ TEST_F(Cli, EvalAndSweepRejectBadArguments) {
     EXPECT_EQ(r.status, 1) << c.arguments;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.arguments << "\n" << r.err;
   }
+}
+
+
+TEST_F(Cli, RunExecutesAScriptAndReportsErrorsWithFileAndLine) {
+  const fs::path script = dir_ / "ok.lua";
+  std::ofstream(script) << "local m = reconsim.load_default()\n"
+                           "m:lengthen_tendon('SOL', 0.01)\n"
+                           "reconsim.write_json(arg[1] .. '/r.json', {force = m:muscle('SOL'):force()})\n"
+                           "m:save_procedure(arg[1] .. '/procedure.lua')\n";
+  const std::string out = (dir_ / "out").string();
+  CommandResult r = run("run '" + script.string() + "' --out '" + out + "' -- '" + out + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string first = slurp(dir_ / "out" / "r.json");
+  EXPECT_NE(first.find("\"force\":"), std::string::npos);
+  EXPECT_NE(slurp(dir_ / "out" / "procedure.lua").find("m:lengthen_tendon(\"SOL\", 0.01)"),
+            std::string::npos);
+  r = run("run '" + script.string() + "' --out '" + out + "' -- '" + out + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp(dir_ / "out" / "r.json"), first);  // byte-identical on a second run
+
+  const fs::path bad = dir_ / "bad.lua";
+  std::ofstream(bad) << "local m = reconsim.load_default()\nm:muscle('NOPE')\n";
+  r = run("run '" + bad.string() + "' --out '" + out + "'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("bad.lua:2: unknown muscle 'NOPE'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("stack traceback"), std::string::npos) << r.err;
+
+  std::ofstream(dir_ / "loop.lua") << "while true do end\n";
+  r = run("run '" + (dir_ / "loop.lua").string() + "' --timeout 0.2");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("time limit of 0.2 s"), std::string::npos) << r.err;
 }
 
 }  // namespace
