@@ -9,3 +9,8 @@ add_executable(bench_engine bench_engine.cpp)
 target_link_libraries(bench_engine PRIVATE reconsim_io benchmark::benchmark)
 target_compile_definitions(bench_engine PRIVATE
   RECONSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_script bench_script.cpp)
+target_link_libraries(bench_script PRIVATE reconsim_script benchmark::benchmark)
+target_compile_definitions(bench_script PRIVATE
+  RECONSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -153,6 +153,7 @@ class Comparer {
       }
     }
     if (x.groups != y.groups) differ(where + ": groups differ");
+    flag(where + " tenotomized", x.tenotomized, y.tenotomized);
     for (int p = 0; p < kMuscleParameterCount; ++p) {
       const auto parameter = static_cast<MuscleParameter>(p);
       const auto& vx = x.parameter(parameter);
