@@ -1,0 +1,41 @@
+-- Every kind of bad argument gives a Lua error with a clear message, and leaves
+-- the model as it was. Run by ctest through `reconsim run`.
+local rs = require("reconsim")
+local m = rs.load_default()
+local before = m:procedure()
+
+local function fails(message, f, ...)
+  local ok, err = pcall(f, ...)
+  assert(not ok, "expected an error mentioning: " .. message)
+  assert(tostring(err):find(message, 1, true), "got: " .. tostring(err))
+end
+
+-- Unknown names.
+fails("unknown muscle 'NOPE'", m.muscle, m, "NOPE")
+fails("unknown coordinate 'kneeangle'", m.set, m, "kneeangle", 1)
+fails("unknown coordinate 'x'", m.get, m, "x")
+fails("unknown muscle group 'nogroup'", m.moment, m, "ankle_angle", "nogroup")
+fails("unknown muscle group 'nogroup'", m.group, m, "nogroup")
+fails("unknown quantity 'speed'", m.sweep, m, {coord = "ankle_angle", from = 0, to = 10,
+                                               step = 1, muscles = {"SOL"}, quantity = "speed"})
+-- Wrong types.
+fails("number expected", m.set, m, "knee_angle", "abc")
+fails("muscles[2] must be a name", m.moment, m, "ankle_angle", {"SOL", 3})
+fails("reconsim.Model expected", m.set, 42, "knee_angle", 1)
+fails("must be a number", function() m:muscle("SOL").max_force = "strong" end)
+fails("cannot be set", function() m:muscle("SOL").color = 1 end)
+fails("no field or method 'colour'", function() return m:muscle("SOL").colour end)
+fails("needs a number 'step'", m.sweep, m, {coord = "ankle_angle", from = 0, to = 10, muscles = {"SOL"}})
+fails("must be a table of 3 numbers", m.move_point, m, "SOL", 1, {1, 2})
+-- Out-of-range values.
+fails("outside its range [-90, 0]", m.set, m, "knee_angle", 30)
+fails("greater than zero", function() m:muscle("SOL").tendon_slack_length = -1 end)
+fails("between 0 and 1", function() m:muscle("SOL").activation = 2 end)
+fails("below 90 degrees", function() m:muscle("SOL").pennation_angle = 95 end)
+fails("backwards", m.sweep, m, {coord = "ankle_angle", from = 0, to = -10, step = 1, muscles = {"SOL"}})
+fails("SOL", m.shorten_tendon, m, "SOL", 1.0)        -- the slack length would be negative
+fails("nothing to undo", m.undo, m)
+fails("nothing to redo", m.redo, m)
+
+-- Nothing above changed the model.
+assert(m:procedure() == before, "a failed call changed the model")
