@@ -46,7 +46,8 @@ void BM_LuaForceCall(benchmark::State& state) {
   const std::string code =
       "local sol = reconsim.load_default():muscle('SOL')\n"
       "sol:force()\n"
-      "for i = 1, " + std::to_string(kCalls) + " do sol:force() end\n";
+      "for i = 1, " +
+      std::to_string(kCalls) + " do sol:force() end\n";
   for (auto _ : state) {
     const reconsim::ScriptResult result = runner.run_string(code, "bench");
     if (!result.ok) state.SkipWithError(result.error.c_str());

@@ -47,8 +47,9 @@ std::string check_one(const std::string& file) {
 
 void add_check_command(CLI::App& app, int& status) {
   auto* command = app.add_subcommand(
-      "check", "Parse and validate SIMM files: joint (.jnt, read with its muscle file), muscle "
-               "(.msl, read with its joint file) and bone files");
+      "check",
+      "Parse and validate SIMM files: joint (.jnt, read with its muscle file), muscle "
+      "(.msl, read with its joint file) and bone files");
   auto files = std::make_shared<std::vector<std::string>>();
   command->add_option("FILE", *files, "files to check")->required();
   command->callback([=, &status] {

@@ -61,19 +61,18 @@ void print_evaluation(const Model& model, const State& state, std::ostream& out)
         << coordinate_unit(coordinate);
   }
   out << "\n\n" << std::left << std::setw(10) << "muscle" << std::right;
-  for (const char* h : {"l_MT (m)", "l_M (m)", "l_M/l0M", "strain", "F_T (N)", "active (N)",
-                        "passive (N)"}) {
+  for (const char* h :
+       {"l_MT (m)", "l_M (m)", "l_M/l0M", "strain", "F_T (N)", "active (N)", "passive (N)"}) {
     out << std::setw(12) << h;
   }
   out << "  moments (N m)\n" << std::fixed;
   for (int m = 0; m < static_cast<int>(model.muscles.size()); ++m) {
     const MuscleTendonEquilibrium& e = state.muscles[m];
-    out << std::left << std::setw(10) << model.muscles[m].name << std::right
-        << std::setprecision(4) << std::setw(12) << e.muscle_tendon_length << std::setw(12)
-        << e.fiber_length << std::setw(12) << e.normalized_fiber_length << std::setw(12)
-        << e.tendon_strain << std::setprecision(1) << std::setw(12) << e.tendon_force
-        << std::setw(12) << e.active_tendon_force() << std::setw(12) << e.passive_tendon_force()
-        << " ";
+    out << std::left << std::setw(10) << model.muscles[m].name << std::right << std::setprecision(4)
+        << std::setw(12) << e.muscle_tendon_length << std::setw(12) << e.fiber_length
+        << std::setw(12) << e.normalized_fiber_length << std::setw(12) << e.tendon_strain
+        << std::setprecision(1) << std::setw(12) << e.tendon_force << std::setw(12)
+        << e.active_tendon_force() << std::setw(12) << e.passive_tendon_force() << " ";
     for (int c = 0; c < static_cast<int>(model.coordinates.size()); ++c) {
       if (state.moment_arm(m, c) == 0.0) continue;  // coordinates the muscle does not span
       out << " " << model.coordinates[c].name << "=" << std::setprecision(2)
@@ -87,15 +86,17 @@ void print_evaluation(const Model& model, const State& state, std::ostream& out)
 }  // namespace
 
 void add_eval_command(CLI::App& app, int& status) {
-  auto* command = app.add_subcommand(
-      "eval", "Every muscle's length, force, moment arms and moments at a pose "
-              "(full activation unless the model says otherwise)");
+  auto* command =
+      app.add_subcommand("eval",
+                         "Every muscle's length, force, moment arms and moments at a pose "
+                         "(full activation unless the model says otherwise)");
   auto model_path = std::make_shared<std::string>();
   auto muscle_file = std::make_shared<std::string>();
   auto pose = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   command->add_option("MODEL", *model_path, "a .jnt file or a model folder (default: shipped)");
-  command->add_option("--muscle-file", *muscle_file, "the muscle file, if not beside the joint file");
+  command->add_option("--muscle-file", *muscle_file,
+                      "the muscle file, if not beside the joint file");
   command->add_option("--pose", *pose,
                       "coordinate values, e.g. knee_angle=-30,ankle_angle=10 (degrees for "
                       "rotational coordinates, metres for translational; others at defaults)");

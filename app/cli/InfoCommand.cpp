@@ -30,7 +30,8 @@ void add_info_command(CLI::App& app, int& status) {
   command->add_flag("--json", *json, "print JSON instead of text");
   command->callback([=, &status] {
     try {
-      const LoadedModel loaded = load_model(model->empty() ? default_model_path() : *model, *muscles);
+      const LoadedModel loaded =
+          load_model(model->empty() ? default_model_path() : *model, *muscles);
       for (const std::string& warning : loaded.warnings) std::cerr << warning << "\n";
       if (*json) {
         std::cout << model_to_json(loaded).dump(2) << "\n";

@@ -12,9 +12,15 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-bool is_rotational(const Coordinate& c) { return c.kind == CoordinateKind::Rotational; }
-double to_user(const Coordinate& c, double si) { return coordinate_to_user(c, si); }
-const char* unit(const Coordinate& c) { return coordinate_unit(c); }
+bool is_rotational(const Coordinate& c) {
+  return c.kind == CoordinateKind::Rotational;
+}
+double to_user(const Coordinate& c, double si) {
+  return coordinate_to_user(c, si);
+}
+const char* unit(const Coordinate& c) {
+  return coordinate_unit(c);
+}
 
 Json dof_json(const Model& model, int dof, const Dof& value) {
   Json terms = Json::array();
@@ -78,7 +84,8 @@ Json model_to_json(const LoadedModel& loaded) {
                {"child", model.segments[j.child].name}};
     for (JointStep s : j.order) joint["order"].push_back(to_string(s));
     for (const auto& axis : j.axes) joint["axes"].push_back({axis.x(), axis.y(), axis.z()});
-    for (int dof = 0; dof < kDofCount; ++dof) joint["dofs"][dof_name(dof)] = dof_json(model, dof, j.dofs[dof]);
+    for (int dof = 0; dof < kDofCount; ++dof)
+      joint["dofs"][dof_name(dof)] = dof_json(model, dof, j.dofs[dof]);
     json["joints"].push_back(joint);
   }
   json["functions"] = Json::array();
@@ -87,12 +94,11 @@ Json model_to_json(const LoadedModel& loaded) {
     const KinematicFunction& function = model.functions[f];
     Json points = Json::array();
     for (std::size_t k = 0; k < function.curve.size(); ++k) {
-      points.push_back({function.curve.x()[k] * units[f].x_scale,
-                        function.curve.y()[k] * units[f].y_scale});
+      points.push_back(
+          {function.curve.x()[k] * units[f].x_scale, function.curve.y()[k] * units[f].y_scale});
     }
-    json["functions"].push_back({{"name", function.name},
-                                 {"kind", to_string(function.curve.kind())},
-                                 {"points", points}});
+    json["functions"].push_back(
+        {{"name", function.name}, {"kind", to_string(function.curve.kind())}, {"points", points}});
   }
   json["muscles"] = Json::array();
   for (int m = 0; m < static_cast<int>(model.muscles.size()); ++m) {
@@ -103,8 +109,8 @@ Json model_to_json(const LoadedModel& loaded) {
                  {"position", {p.position.x(), p.position.y(), p.position.z()}}};
       for (const CoordinateRange& r : p.ranges) {
         const Coordinate& c = model.coordinates[r.coordinate];
-        point["ranges"].push_back({{"coordinate", c.name},
-                                   {"range", {to_user(c, r.min), to_user(c, r.max)}}});
+        point["ranges"].push_back(
+            {{"coordinate", c.name}, {"range", {to_user(c, r.min), to_user(c, r.max)}}});
       }
       points.push_back(point);
     }
@@ -138,9 +144,9 @@ void print_model_summary(const LoadedModel& loaded, std::ostream& out) {
   }
   out << "\nCoordinates (" << model.coordinates.size() << "):\n";
   for (const Coordinate& c : model.coordinates) {
-    out << "  " << std::left << std::setw(16) << c.name << " [" << to_user(c, c.range_min)
-        << ", " << to_user(c, c.range_max) << "] " << unit(c) << ", default "
-        << to_user(c, c.default_value) << (c.clamped ? ", clamped" : "") << "\n";
+    out << "  " << std::left << std::setw(16) << c.name << " [" << to_user(c, c.range_min) << ", "
+        << to_user(c, c.range_max) << "] " << unit(c) << ", default " << to_user(c, c.default_value)
+        << (c.clamped ? ", clamped" : "") << "\n";
   }
   out << "\nJoints (" << model.joints.size() << "):\n";
   for (const Joint& j : model.joints) {
@@ -153,8 +159,8 @@ void print_model_summary(const LoadedModel& loaded, std::ostream& out) {
   for (const KinematicFunction& f : model.functions) out << " " << f.name;
   out << "\n\nMuscles (" << model.muscles.size() << "):\n";
   out << "  " << std::setw(10) << "name" << std::right << std::setw(10) << "F0M (N)"
-      << std::setw(10) << "l0M (m)" << std::setw(10) << "lsT (m)" << std::setw(10)
-      << "alpha(deg)" << "  groups\n";
+      << std::setw(10) << "l0M (m)" << std::setw(10) << "lsT (m)" << std::setw(10) << "alpha(deg)"
+      << "  groups\n";
   for (int m = 0; m < static_cast<int>(model.muscles.size()); ++m) {
     out << "  " << std::left << std::setw(10) << model.muscles[m].name << std::right
         << std::setw(10) << model.parameter(m, MuscleParameter::MaxForce) << std::setw(10)

@@ -14,20 +14,25 @@ namespace {
 
 std::string quantity_names() {
   std::string names;
-  for (Quantity q : all_quantities()) names += (names.empty() ? "" : ", ") + std::string(to_string(q));
+  for (Quantity q : all_quantities())
+    names += (names.empty() ? "" : ", ") + std::string(to_string(q));
   return names;
 }
 
 const char* quantity_unit(Quantity q) {
   switch (q) {
     case Quantity::NormalizedFiberLength:
-    case Quantity::TendonStrain: return "1";
+    case Quantity::TendonStrain:
+      return "1";
     case Quantity::TendonForce:
     case Quantity::ActiveForce:
-    case Quantity::PassiveForce: return "N";
+    case Quantity::PassiveForce:
+      return "N";
     case Quantity::Moment:
-    case Quantity::ActiveMoment: return "N m";
-    default: return "m";
+    case Quantity::ActiveMoment:
+      return "N m";
+    default:
+      return "m";
   }
 }
 
@@ -44,9 +49,11 @@ void add_sweep_command(CLI::App& app, int& status) {
   };
   auto o = std::make_shared<Options>();
   command->add_option("MODEL", o->model_path, "a .jnt file or a model folder (default: shipped)");
-  command->add_option("--muscle-file", o->muscle_file, "the muscle file, if not beside the joint file");
+  command->add_option("--muscle-file", o->muscle_file,
+                      "the muscle file, if not beside the joint file");
   command->add_option("--coord", o->coordinate, "the coordinate to sweep")->required();
-  command->add_option("--from", o->from, "start (degrees, or metres for a translation)")->required();
+  command->add_option("--from", o->from, "start (degrees, or metres for a translation)")
+      ->required();
   command->add_option("--to", o->to, "end (degrees, or metres)")->required();
   command->add_option("--step", o->step, "step (degrees, or metres)")->required();
   command->add_option("--quantity", o->quantity, "one of: " + quantity_names());
@@ -62,8 +69,8 @@ void add_sweep_command(CLI::App& app, int& status) {
   command->add_flag("--csv", o->csv, "CSV (the default output is a plain table)");
   command->callback([o, &status] {
     try {
-      const LoadedModel loaded = load_model(
-          o->model_path.empty() ? default_model_path() : o->model_path, o->muscle_file);
+      const LoadedModel loaded =
+          load_model(o->model_path.empty() ? default_model_path() : o->model_path, o->muscle_file);
       for (const std::string& warning : loaded.warnings) std::cerr << warning << "\n";
       const Model& model = loaded.model;
       SweepRequest request;

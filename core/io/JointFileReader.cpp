@@ -58,7 +58,9 @@ struct RawCoordinate {
   SourceLocation where;
 };
 
-bool is_joint_block_end(const std::string& t) { return t == "endjoint" || t == "endJoint"; }
+bool is_joint_block_end(const std::string& t) {
+  return t == "endjoint" || t == "endJoint";
+}
 
 class JointFileParser {
  public:
@@ -110,8 +112,9 @@ class JointFileParser {
     } else if (k == "beginstepfunction") {
       parse_function(keyword, FunctionKind::Step);
     } else if (k == "begingcvspline") {
-      ts_.fail(keyword.where, "GCV splines (begingcvspline) are not supported; "
-                              "use beginnaturalcubicspline");
+      ts_.fail(keyword.where,
+               "GCV splines (begingcvspline) are not supported; "
+               "use beginnaturalcubicspline");
     } else if (k.rfind("begin", 0) == 0) {
       ts_.fail(keyword.where, "unsupported block '" + k + "' in a joint file");
     } else if (k.rfind("end", 0) == 0) {
@@ -135,8 +138,8 @@ class JointFileParser {
     const Token& name = ts_.next(what);
     if (name.text == "(" || name.text == ")" || name.text == "," ||
         name.text.rfind("end", 0) == 0 || name.text.rfind("begin", 0) == 0) {
-      ts_.fail(name.where, std::string("'") + keyword.text + "' needs " + what + ", found '" +
-                               name.text + "'");
+      ts_.fail(name.where,
+               std::string("'") + keyword.text + "' needs " + what + ", found '" + name.text + "'");
     }
     return name;
   }
@@ -191,8 +194,8 @@ class JointFileParser {
         required_rest_of_line(t, "a name");
       } else if (t.text.rfind("begin", 0) == 0 || is_joint_block_end(t.text) ||
                  t.text == "endgencoord" || t.text == "endfunction") {
-        ts_.fail(t.where, "'" + t.text + "' inside segment " + segment.name +
-                              ": 'endsegment' is missing");
+        ts_.fail(t.where,
+                 "'" + t.text + "' inside segment " + segment.name + ": 'endsegment' is missing");
       } else {
         ts_.fail(t.where, "unknown keyword '" + t.text + "' in segment " + segment.name);
       }
@@ -259,9 +262,9 @@ class JointFileParser {
   }
 
   static bool is_keyword_like(const std::string& t) {
-    static const std::set<std::string> keywords = {
-        "range", "default_value", "clamped", "locked", "keys", "endgencoord", "endcoordinate",
-        "endcoord"};
+    static const std::set<std::string> keywords = {"range",         "default_value", "clamped",
+                                                   "locked",        "keys",          "endgencoord",
+                                                   "endcoordinate", "endcoord"};
     return keywords.count(t) > 0;
   }
 
@@ -326,8 +329,8 @@ class JointFileParser {
         dof_seen[dof] = true;
         parse_dof(t, dof, joint);
       } else if (t.text.rfind("begin", 0) == 0 || t.text.rfind("end", 0) == 0) {
-        ts_.fail(t.where, "'" + t.text + "' inside joint " + joint.name +
-                              ": 'endjoint' is missing");
+        ts_.fail(t.where,
+                 "'" + t.text + "' inside joint " + joint.name + ": 'endjoint' is missing");
       } else {
         ts_.fail(t.where, "unknown keyword '" + t.text + "' in joint " + joint.name);
       }
@@ -360,13 +363,17 @@ class JointFileParser {
       }
       const Token& step = ts_.next("a step of the order (t, r1, r2 or r3)");
       JointStep s;
-      if (step.text == "t") s = JointStep::Translation;
-      else if (step.text == "r1") s = JointStep::Rotation1;
-      else if (step.text == "r2") s = JointStep::Rotation2;
-      else if (step.text == "r3") s = JointStep::Rotation3;
+      if (step.text == "t")
+        s = JointStep::Translation;
+      else if (step.text == "r1")
+        s = JointStep::Rotation1;
+      else if (step.text == "r2")
+        s = JointStep::Rotation2;
+      else if (step.text == "r3")
+        s = JointStep::Rotation3;
       else {
-        ts_.fail(step.where, "order must be a permutation of t r1 r2 r3; found '" + step.text +
-                                 "'");
+        ts_.fail(step.where,
+                 "order must be a permutation of t r1 r2 r3; found '" + step.text + "'");
       }
       if (!seen.insert(step.text).second) {
         ts_.fail(step.where, "order names '" + step.text + "' twice");
@@ -395,8 +402,8 @@ class JointFileParser {
                                   probe)) {
       count = ts_.next_count("the number of terms", 16);
     }
-    for (int i = 0; count < 0 ? i == 0 || ts_.next_is("constant") || ts_.next_is("function")
-                              : i < count;
+    for (int i = 0;
+         count < 0 ? i == 0 || ts_.next_is("constant") || ts_.next_is("function") : i < count;
          ++i) {
       // The next line's keyword where a term should be: the term (or a counted one) is missing.
       if (!ts_.at_end() && !ts_.next_is("constant") && !ts_.next_is("function") &&
@@ -417,12 +424,16 @@ class JointFileParser {
         const Token& coordinate = ts_.next("a coordinate name");
         ts_.expect(")");
         target.terms.push_back(DofTerm::make_function(-1, -1));
-        pending_terms_.push_back({joint_index, dof, target.terms.size() - 1,
+        pending_terms_.push_back({joint_index,
+                                  dof,
+                                  target.terms.size() - 1,
                                   {function.text, function.where},
                                   {coordinate.text, coordinate.where}});
       } else {
-        ts_.fail(kind.where, keyword.text + " needs 'constant VALUE' or 'function fN(coordinate)'"
-                             ", found '" + kind.text + "'");
+        ts_.fail(kind.where, keyword.text +
+                                 " needs 'constant VALUE' or 'function fN(coordinate)'"
+                                 ", found '" +
+                                 kind.text + "'");
       }
     }
   }
@@ -473,9 +484,8 @@ class JointFileParser {
       joint.parent = resolve_segment(pending_joints_[j].parent);
       joint.child = resolve_segment(pending_joints_[j].child);
       if (joint.parent == joint.child) {
-        ts_.fail(pending_joints_[j].child.where,
-                 "joint " + joint.name + " connects segment " + pending_joints_[j].child.name +
-                     " to itself");
+        ts_.fail(pending_joints_[j].child.where, "joint " + joint.name + " connects segment " +
+                                                     pending_joints_[j].child.name + " to itself");
       }
     }
   }
@@ -543,7 +553,8 @@ class JointFileParser {
     for (Joint& joint : model().joints) {
       for (int dof = kR1; dof <= kR3; ++dof) {
         for (DofTerm& term : joint.dofs[dof].terms) {
-          if (term.kind == DofTerm::Kind::Constant) term.constant = degrees_to_radians(term.constant);
+          if (term.kind == DofTerm::Kind::Constant)
+            term.constant = degrees_to_radians(term.constant);
         }
       }
     }

@@ -16,9 +16,12 @@ namespace {
 
 const char* function_block(FunctionKind kind) {
   switch (kind) {
-    case FunctionKind::NaturalCubicSpline: return "naturalcubicspline";
-    case FunctionKind::Linear: return "linearfunction";
-    case FunctionKind::Step: return "stepfunction";
+    case FunctionKind::NaturalCubicSpline:
+      return "naturalcubicspline";
+    case FunctionKind::Linear:
+      return "linearfunction";
+    case FunctionKind::Step:
+      return "stepfunction";
   }
   return "naturalcubicspline";
 }
@@ -108,10 +111,14 @@ namespace {
 
 const char* curve_block(MuscleCurve c) {
   switch (c) {
-    case MuscleCurve::TendonForceLength: return "tendonforcelengthcurve";
-    case MuscleCurve::ActiveForceLength: return "activeforcelengthcurve";
-    case MuscleCurve::PassiveForceLength: return "passiveforcelengthcurve";
-    case MuscleCurve::ForceVelocity: return "forcevelocitycurve";
+    case MuscleCurve::TendonForceLength:
+      return "tendonforcelengthcurve";
+    case MuscleCurve::ActiveForceLength:
+      return "activeforcelengthcurve";
+    case MuscleCurve::PassiveForceLength:
+      return "passiveforcelengthcurve";
+    case MuscleCurve::ForceVelocity:
+      return "forcevelocitycurve";
   }
   return "";
 }
@@ -184,8 +191,7 @@ void write_file_atomically(const std::string& path, const std::string& text) {
   std::filesystem::rename(temporary, path, error);
   if (error) {
     std::filesystem::remove(temporary);
-    throw std::runtime_error("cannot rename " + temporary + " to " + path + ": " +
-                             error.message());
+    throw std::runtime_error("cannot rename " + temporary + " to " + path + ": " + error.message());
   }
 }
 

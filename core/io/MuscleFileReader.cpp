@@ -25,8 +25,7 @@ const CurveBlock kCurveBlocks[] = {
     {"beginactiveforcelengthcurve", "endactiveforcelengthcurve", MuscleCurve::ActiveForceLength},
     {"begininactiveforcevelocitycurve", "endinactiveforcevelocitycurve",
      MuscleCurve::ActiveForceLength},
-    {"beginpassiveforcelengthcurve", "endpassiveforcelengthcurve",
-     MuscleCurve::PassiveForceLength},
+    {"beginpassiveforcelengthcurve", "endpassiveforcelengthcurve", MuscleCurve::PassiveForceLength},
     {"beginpassiveforcevelocitycurve", "endpassiveforcevelocitycurve",
      MuscleCurve::PassiveForceLength},
     {"beginforcevelocitycurve", "endforcevelocitycurve", MuscleCurve::ForceVelocity},
@@ -143,8 +142,8 @@ class MuscleFileParser {
   void once(std::map<std::string, SourceLocation>& seen, const Token& t, const std::string& what) {
     auto [it, inserted] = seen.emplace(what, t.where);
     if (!inserted) {
-      ts_.fail(t.where, what + " is given twice in one muscle (first at " +
-                            it->second.to_string() + ")");
+      ts_.fail(t.where,
+               what + " is given twice in one muscle (first at " + it->second.to_string() + ")");
     }
   }
 
@@ -212,8 +211,8 @@ class MuscleFileParser {
     if (auto problem = ScalarFunction::find_problem(x, y)) {
       const SourceLocation at =
           problem->first < where.size() ? where[problem->first] : keyword.where;
-      ts_.fail(at, std::string(to_string(block.curve)) + " curve of " + muscle + ": " +
-                       problem->second);
+      ts_.fail(
+          at, std::string(to_string(block.curve)) + " curve of " + muscle + ": " + problem->second);
     }
     return ScalarFunction(FunctionKind::NaturalCubicSpline, std::move(x), std::move(y));
   }
@@ -226,8 +225,8 @@ class MuscleFileParser {
       if (t.text.rfind("begin", 0) == 0 || t.text == "endmuscle" || t.text == "endpoints" ||
           t.text == "(" || t.text == ")" || t.text == "," || find_parameter(t.text) ||
           is_kept_unused(t.text)) {
-        ts_.fail(t.where, "'endgroups' is missing in muscle " + muscle.name + " (found '" +
-                              t.text + "')");
+        ts_.fail(t.where,
+                 "'endgroups' is missing in muscle " + muscle.name + " (found '" + t.text + "')");
       }
       muscle.groups.push_back(t.text);
     }
@@ -242,11 +241,14 @@ class MuscleFileParser {
       if (!TokenStream::parse_number(first.text, probe)) {
         if (ts_.peek("").text.rfind("f", 0) == 0 && first.text.size() > 1 &&
             std::isdigit(static_cast<unsigned char>(first.text[1]))) {
-          ts_.fail(first.where, "moving path points (a coordinate given as a function) are "
-                                "not supported yet");
+          ts_.fail(first.where,
+                   "moving path points (a coordinate given as a function) are "
+                   "not supported yet");
         }
-        ts_.fail(first.where, "expected a path point 'x y z segment NAME' or 'endpoints' in "
-                              "muscle " + muscle.name + ", found '" + first.text + "'");
+        ts_.fail(first.where,
+                 "expected a path point 'x y z segment NAME' or 'endpoints' in "
+                 "muscle " +
+                     muscle.name + ", found '" + first.text + "'");
       }
       PathPoint point;
       for (int i = 0; i < 3; ++i) point.position[i] = ts_.next_number("a point coordinate");
@@ -294,8 +296,7 @@ class MuscleFileParser {
     auto [lo, hi] = ts_.next_pair("a range '(lo, hi)'");
     if (lo > hi) std::swap(lo, hi);
     // 1990: radians. Later dialect: degrees for a rotational coordinate.
-    const bool rotational =
-        model_.coordinates[range.coordinate].kind == CoordinateKind::Rotational;
+    const bool rotational = model_.coordinates[range.coordinate].kind == CoordinateKind::Rotational;
     const double per_si = dialect_ == Dialect::Simm && rotational ? radians_to_degrees(1.0) : 1.0;
     range.min = from_file_units(lo, per_si);
     range.max = from_file_units(hi, per_si);
@@ -311,8 +312,8 @@ class MuscleFileParser {
 
 }  // namespace
 
-void parse_muscle_tokens(std::vector<Token> tokens, const std::string& file_name,
-                         Dialect dialect, Model& model) {
+void parse_muscle_tokens(std::vector<Token> tokens, const std::string& file_name, Dialect dialect,
+                         Model& model) {
   std::optional<Muscle> default_muscle;
   std::vector<Muscle> muscles;
   MuscleFileParser(std::move(tokens), file_name, dialect, model).parse(default_muscle, muscles);

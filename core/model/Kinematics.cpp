@@ -93,9 +93,9 @@ void add_joint_twists(const Model& model, const Joint& joint, const State& state
         out[term.coordinate].angular += t.angular;
         out[term.coordinate].linear += t.linear;
       }
-      prefix.rotation = prefix.rotation *
-                        Eigen::AngleAxisd(dof_value(model, dof, state), joint.axes[axis])
-                            .toRotationMatrix();
+      prefix.rotation =
+          prefix.rotation *
+          Eigen::AngleAxisd(dof_value(model, dof, state), joint.axes[axis]).toRotationMatrix();
     }
   }
 }
@@ -177,8 +177,7 @@ void plan_kinematics(const Model& model, State& state) {
   }
   for (int s = 0; s < segment_count; ++s) {
     if (!placed[s]) {
-      throw std::invalid_argument("segment " + model.segments[s].name +
-                                  " is not connected to " +
+      throw std::invalid_argument("segment " + model.segments[s].name + " is not connected to " +
                                   model.segments[state.root_segment].name + " by any joint");
     }
   }

@@ -70,8 +70,8 @@ class Comparer {
     if (x != y) differ("number of " + what + ": " + std::to_string(x) + " vs " + std::to_string(y));
   }
   void number(const std::string& what, double x, double y) {
-    const double tolerance =
-        options_.relative_tolerance * std::max(std::abs(x), std::abs(y)) + options_.absolute_tolerance;
+    const double tolerance = options_.relative_tolerance * std::max(std::abs(x), std::abs(y)) +
+                             options_.absolute_tolerance;
     if (x == y || std::abs(x - y) <= tolerance) return;
     std::ostringstream message;
     message.precision(17);
@@ -126,7 +126,8 @@ class Comparer {
         } else if (tx[t].kind == DofTerm::Kind::Constant) {
           number(d + " constant", tx[t].constant, ty[t].constant);
         } else {
-          text(d + " function", a_.functions[tx[t].function].name, b_.functions[ty[t].function].name);
+          text(d + " function", a_.functions[tx[t].function].name,
+               b_.functions[ty[t].function].name);
           text(d + " coordinate", mapped(a_.coordinates[tx[t].coordinate].name),
                b_.coordinates[ty[t].coordinate].name);
         }

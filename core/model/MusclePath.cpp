@@ -88,20 +88,20 @@ double length_and_moment_arms(const Model& model, int muscle, const State& state
   const int n = static_cast<int>(state.q.size());
   for (int c = 0; c < n; ++c) out[c] = 0.0;
   double total = 0.0;
-  for_each_line(model, muscle, state,
-                [&](const Eigen::Vector3d& u, const Eigen::Vector3d& a, int sa,
-                    const Eigen::Vector3d& b, int sb, double length) {
-                  total += length;
-                  if (sa == sb) return;
-                  // Only the joints between the two segments change this line's
-                  // length; the others move both ends together.
-                  std::uint64_t coordinates = state.coordinates_between(sa, sb);
-                  for (int c = 0; c < n && coordinates; ++c, coordinates >>= 1) {
-                    if (!(coordinates & 1)) continue;
-                    out[c] -= u.dot(state.twist(sb, c).velocity_of(b) -
-                                    state.twist(sa, c).velocity_of(a));
-                  }
-                });
+  for_each_line(
+      model, muscle, state,
+      [&](const Eigen::Vector3d& u, const Eigen::Vector3d& a, int sa, const Eigen::Vector3d& b,
+          int sb, double length) {
+        total += length;
+        if (sa == sb) return;
+        // Only the joints between the two segments change this line's
+        // length; the others move both ends together.
+        std::uint64_t coordinates = state.coordinates_between(sa, sb);
+        for (int c = 0; c < n && coordinates; ++c, coordinates >>= 1) {
+          if (!(coordinates & 1)) continue;
+          out[c] -= u.dot(state.twist(sb, c).velocity_of(b) - state.twist(sa, c).velocity_of(a));
+        }
+      });
   return total;
 }
 

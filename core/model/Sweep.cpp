@@ -1,9 +1,9 @@
 #include "model/Sweep.h"
 
-#include "model/MusclePath.h"
-
 #include <cmath>
 #include <stdexcept>
+
+#include "model/MusclePath.h"
 
 namespace reconsim {
 
@@ -112,16 +112,26 @@ const std::vector<Quantity>& all_quantities() {
 double quantity_value(const State& state, int muscle, Quantity q, int moment_coordinate) {
   const MuscleTendonEquilibrium& e = state.muscles[muscle];
   switch (q) {
-    case Quantity::MuscleTendonLength: return e.muscle_tendon_length;
-    case Quantity::FiberLength: return e.fiber_length;
-    case Quantity::NormalizedFiberLength: return e.normalized_fiber_length;
-    case Quantity::TendonStretch: return e.tendon_stretch;
-    case Quantity::TendonStrain: return e.tendon_strain;
-    case Quantity::TendonForce: return e.tendon_force;
-    case Quantity::ActiveForce: return e.active_tendon_force();
-    case Quantity::PassiveForce: return e.passive_tendon_force();
-    case Quantity::MomentArm: return state.moment_arm(muscle, moment_coordinate);
-    case Quantity::Moment: return muscle_moment(state, muscle, moment_coordinate);
+    case Quantity::MuscleTendonLength:
+      return e.muscle_tendon_length;
+    case Quantity::FiberLength:
+      return e.fiber_length;
+    case Quantity::NormalizedFiberLength:
+      return e.normalized_fiber_length;
+    case Quantity::TendonStretch:
+      return e.tendon_stretch;
+    case Quantity::TendonStrain:
+      return e.tendon_strain;
+    case Quantity::TendonForce:
+      return e.tendon_force;
+    case Quantity::ActiveForce:
+      return e.active_tendon_force();
+    case Quantity::PassiveForce:
+      return e.passive_tendon_force();
+    case Quantity::MomentArm:
+      return state.moment_arm(muscle, moment_coordinate);
+    case Quantity::Moment:
+      return muscle_moment(state, muscle, moment_coordinate);
     case Quantity::ActiveMoment:
       return muscle_moment(state, muscle, moment_coordinate, ForcePart::Active);
   }
@@ -160,12 +170,12 @@ SweepResult sweep(const Model& model, const State& pose, const SweepRequest& req
 }
 
 GridResult grid(const Model& model, const State& pose, const SweepRequest& request,
-                int second_coordinate, double second_from, double second_to,
-                double second_step) {
+                int second_coordinate, double second_from, double second_to, double second_step) {
   check_request(model, pose, request);
   if (second_coordinate < 0 || second_coordinate >= static_cast<int>(model.coordinates.size()) ||
       second_coordinate == request.coordinate) {
-    throw std::invalid_argument("the grid's second coordinate must exist and differ from the first");
+    throw std::invalid_argument(
+        "the grid's second coordinate must exist and differ from the first");
   }
   const int moment_coordinate =
       request.moment_coordinate >= 0 ? request.moment_coordinate : request.coordinate;

@@ -1,145 +1,18 @@
 #include "script/LuaApi.h"
 
-#include <lauxlib.h>
-#include <lua.h>
-
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <memory>
 #include <sstream>
-#include <stdexcept>
 
 #include "io/ModelReader.h"
 #include "io/ModelWriter.h"
-#include "io/NumberFormat.h"
-#include "model/Evaluation.h"
 #include "model/Sweep.h"
-#include "model/Units.h"
+#include "script/LuaBinding.h"
 #include "script/ScriptRunner.h"
-#include "surgery/SurgerySession.h"
 
 namespace reconsim {
-
+namespace lua {
 namespace {
-
-const char* const kModelType = "reconsim.Model";
-const char* const kMuscleType = "reconsim.Muscle";
-
-// A model as scripts hold it: the description and a pose, evaluated when asked.
-// Edits go through a SurgerySession, so they can be undone and written out as a
-// procedure that replays them.
-struct ScriptModel {
-  SurgerySession session;
-  State state;
-  bool evaluated = false;
-
-  explicit ScriptModel(Model m) : session(std::move(m)), state(session.model()) {}
-  const Model& model() const { return session.model(); }
-  State& evaluated_state() {
-    if (!evaluated) {
-      evaluate_pose(model(), state);
-      evaluated = true;
-    }
-    return state;
-  }
-  void changed() { evaluated = false; }
-  void apply(const Operation& op) {
-    session.apply(op);
-    changed();
-  }
-};
-
-using ModelHandle = std::shared_ptr<ScriptModel>;
-
-// A muscle of a model, found again by name on each use: after the muscle is
-// removed the handle reports that instead of reaching freed memory.
-struct MuscleHandle {
-  ModelHandle model;
-  std::string name;
-};
-
-// C++ exceptions become Lua errors carrying their message. Lua's own errors (a
-// failed luaL_check...) pass through untouched.
-template <int (*Function)(lua_State*)>
-int protect(lua_State* L) {
-  std::string message;
-  try {
-    return Function(L);
-  } catch (const std::exception& error) {
-    message = error.what();
-  }
-  return luaL_error(L, "%s", message.c_str());
-}
-
-ModelHandle& check_model(lua_State* L, int index) {
-  return *static_cast<ModelHandle*>(luaL_checkudata(L, index, kModelType));
-}
-
-int muscle_index(const MuscleHandle& h) {
-  const int m = h.model->model().find_muscle(h.name);
-  if (m < 0) throw std::runtime_error("expired muscle: " + h.name + " is no longer in the model");
-  return m;
-}
-
-MuscleHandle& check_muscle(lua_State* L, int index) {
-  return *static_cast<MuscleHandle*>(luaL_checkudata(L, index, kMuscleType));
-}
-
-int coordinate_index(const Model& model, const std::string& name) {
-  const int c = model.find_coordinate(name);
-  if (c < 0) throw std::runtime_error("unknown coordinate '" + name + "'");
-  return c;
-}
-
-int muscle_by_name(const Model& model, const std::string& name) {
-  const int m = model.find_muscle(name);
-  if (m < 0) throw std::runtime_error("unknown muscle '" + name + "'");
-  return m;
-}
-
-// Degrees as the script wrote them: the shortest decimal that converts to the same
-// radians, so that m:get() after m:set(-30) gives -30, not -29.999999999999996.
-double to_user(const Coordinate& c, double si) {
-  if (c.kind != CoordinateKind::Rotational) return si;
-  return std::stod(format_scaled(si, radians_to_degrees(1.0)));
-}
-double from_user(const Coordinate& c, double value) {
-  return c.kind == CoordinateKind::Rotational ? degrees_to_radians(value) : value;
-}
-
-void push_model(lua_State* L, Model model) {
-  auto* handle = static_cast<ModelHandle*>(lua_newuserdatauv(L, sizeof(ModelHandle), 0));
-  new (handle) ModelHandle(std::make_shared<ScriptModel>(std::move(model)));
-  luaL_setmetatable(L, kModelType);
-}
-
-void push_muscle(lua_State* L, const ModelHandle& model, const std::string& name) {
-  auto* handle = static_cast<MuscleHandle*>(lua_newuserdatauv(L, sizeof(MuscleHandle), 0));
-  new (handle) MuscleHandle{model, name};
-  luaL_setmetatable(L, kMuscleType);
-}
-
-template <class T>
-int destroy(lua_State* L) {
-  static_cast<T*>(lua_touserdata(L, 1))->~T();
-  return 0;
-}
-
-std::vector<std::string> string_list(lua_State* L, int index, const char* what) {
-  luaL_checktype(L, index, LUA_TTABLE);
-  std::vector<std::string> items;
-  const lua_Integer n = luaL_len(L, index);
-  for (lua_Integer i = 1; i <= n; ++i) {
-    lua_geti(L, index, i);
-    if (lua_type(L, -1) != LUA_TSTRING) {
-      luaL_error(L, "%s[%d] must be a name (a string)", what, static_cast<int>(i));
-    }
-    items.emplace_back(lua_tostring(L, -1));
-    lua_pop(L, 1);
-  }
-  return items;
-}
 
 // ---- reconsim.* -------------------------------------------------------------
 
@@ -155,128 +28,6 @@ int load(lua_State* L) {
   const std::string muscles = lua_isnoneornil(L, 2) ? "" : sandbox.readable(luaL_checkstring(L, 2));
   push_model(L, load_model(joints, muscles).model);
   return 1;
-}
-
-// A result table as CSV: its `x` column, then `y`, then each of `curves`.
-int write_csv(lua_State* L) {
-  const std::string path = ScriptSandbox::of(L).writable(luaL_checkstring(L, 1));
-  luaL_checktype(L, 2, LUA_TTABLE);
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> columns;
-  auto read_column = [&](const char* name) {
-    std::vector<double> values;
-    const lua_Integer n = luaL_len(L, -1);
-    for (lua_Integer i = 1; i <= n; ++i) {
-      lua_geti(L, -1, i);
-      values.push_back(luaL_checknumber(L, -1));
-      lua_pop(L, 1);
-    }
-    names.emplace_back(name);
-    columns.push_back(std::move(values));
-  };
-  for (const char* key : {"x", "y"}) {
-    if (lua_getfield(L, 2, key) == LUA_TTABLE) read_column(key);
-    lua_pop(L, 1);
-  }
-  if (lua_getfield(L, 2, "curves") == LUA_TTABLE) {
-    // Curves in name order, so that the file is the same every run.
-    std::vector<std::string> keys;
-    lua_pushnil(L);
-    while (lua_next(L, -2)) {
-      lua_pop(L, 1);
-      if (lua_type(L, -1) == LUA_TSTRING) keys.emplace_back(lua_tostring(L, -1));
-    }
-    std::sort(keys.begin(), keys.end());
-    for (const std::string& key : keys) {
-      lua_getfield(L, -1, key.c_str());
-      read_column(key.c_str());
-      lua_pop(L, 1);
-    }
-  }
-  lua_pop(L, 1);
-  if (columns.empty()) throw std::runtime_error("write_csv needs a table with x, y or curves");
-  std::ostringstream out;
-  for (std::size_t c = 0; c < names.size(); ++c) out << (c ? "," : "") << names[c];
-  out << "\n";
-  std::size_t rows = 0;
-  for (const auto& column : columns) rows = std::max(rows, column.size());
-  for (std::size_t r = 0; r < rows; ++r) {
-    for (std::size_t c = 0; c < columns.size(); ++c) {
-      out << (c ? "," : "") << (r < columns[c].size() ? format_number(columns[c][r]) : "");
-    }
-    out << "\n";
-  }
-  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-  write_file_atomically(path, out.str());
-  return 0;
-}
-
-// Any table of numbers, strings, booleans and tables as JSON, keys sorted.
-void write_json_value(lua_State* L, int index, std::ostream& out, int depth) {
-  if (depth > 64) luaL_error(L, "write_json: tables nested too deeply (or a cycle)");
-  index = lua_absindex(L, index);
-  switch (lua_type(L, index)) {
-    case LUA_TNUMBER: out << format_number(lua_tonumber(L, index)); return;
-    case LUA_TBOOLEAN: out << (lua_toboolean(L, index) ? "true" : "false"); return;
-    case LUA_TSTRING: {
-      out << '"';
-      for (const char c : std::string(lua_tostring(L, index))) {
-        if (c == '"' || c == '\\') out << '\\' << c;
-        else if (c == '\n') out << "\\n";
-        else if (static_cast<unsigned char>(c) < 0x20) out << "\\u00" << "0123456789abcdef"[c >> 4] << "0123456789abcdef"[c & 15];
-        else out << c;
-      }
-      out << '"';
-      return;
-    }
-    case LUA_TTABLE: {
-      const lua_Integer n = luaL_len(L, index);
-      std::vector<std::string> keys;
-      lua_pushnil(L);
-      while (lua_next(L, index)) {
-        lua_pop(L, 1);
-        if (lua_type(L, -1) == LUA_TSTRING) keys.emplace_back(lua_tostring(L, -1));
-      }
-      if (keys.empty()) {  // an array (or empty)
-        out << "[";
-        for (lua_Integer i = 1; i <= n; ++i) {
-          lua_geti(L, index, i);
-          if (i > 1) out << ",";
-          write_json_value(L, -1, out, depth + 1);
-          lua_pop(L, 1);
-        }
-        out << "]";
-        return;
-      }
-      std::sort(keys.begin(), keys.end());
-      out << "{";
-      for (std::size_t k = 0; k < keys.size(); ++k) {
-        lua_getfield(L, index, keys[k].c_str());
-        lua_pushstring(L, keys[k].c_str());
-        out << (k ? "," : "");
-        write_json_value(L, -1, out, depth + 1);
-        out << ":";
-        lua_pop(L, 1);
-        write_json_value(L, -1, out, depth + 1);
-        lua_pop(L, 1);
-      }
-      out << "}";
-      return;
-    }
-    case LUA_TNIL: out << "null"; return;
-    default: luaL_error(L, "write_json: cannot write a %s", luaL_typename(L, index));
-  }
-}
-
-int write_json(lua_State* L) {
-  const std::string path = ScriptSandbox::of(L).writable(luaL_checkstring(L, 1));
-  luaL_checkany(L, 2);
-  std::ostringstream out;
-  write_json_value(L, 2, out, 0);
-  out << "\n";
-  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-  write_file_atomically(path, out.str());
-  return 0;
 }
 
 // ---- Model ------------------------------------------------------------------
@@ -404,8 +155,8 @@ int model_moment(lua_State* L) {
   ScriptModel& m = *check_model(L, 1);
   const int c = coordinate_index(m.model(), luaL_checkstring(L, 2));
   const Selection s = select_muscles(L, m.model(), 3);
-  lua_pushnumber(L, total_moment(m.evaluated_state(), s.muscles, c,
-                                 ForcePart::ActivePlusPassive, s.direction));
+  lua_pushnumber(L, total_moment(m.evaluated_state(), s.muscles, c, ForcePart::ActivePlusPassive,
+                                 s.direction));
   return 1;
 }
 
@@ -502,186 +253,6 @@ int model_tostring(lua_State* L) {
   return 1;
 }
 
-
-// ---- surgery: each edit is an operation of the session -----------------------
-
-Eigen::Vector3d vector3(lua_State* L, int index, const char* what) {
-  index = lua_absindex(L, index);
-  if (!lua_istable(L, index) || luaL_len(L, index) != 3) {
-    luaL_error(L, "%s must be a table of 3 numbers {x, y, z}", what);
-  }
-  Eigen::Vector3d v;
-  for (int i = 0; i < 3; ++i) {
-    lua_geti(L, index, i + 1);
-    if (!lua_isnumber(L, -1)) luaL_error(L, "%s must be a table of 3 numbers {x, y, z}", what);
-    v[i] = lua_tonumber(L, -1);
-    lua_pop(L, 1);
-  }
-  return v;
-}
-
-// A 1-based point or knot index from Lua, 0-based for C++.
-int index_argument(lua_State* L, int arg) {
-  return static_cast<int>(luaL_checkinteger(L, arg)) - 1;
-}
-
-template <class Op>
-int apply_and_return(lua_State* L, const Op& op) {
-  check_model(L, 1)->apply(op);
-  return 0;
-}
-
-int change_tendon(lua_State* L, double sign, LengthUnit unit) {
-  return apply_and_return(
-      L, ChangeTendonLength{luaL_checkstring(L, 2), sign * luaL_checknumber(L, 3), unit});
-}
-int model_lengthen_tendon(lua_State* L) { return change_tendon(L, +1, LengthUnit::Metres); }
-int model_shorten_tendon(lua_State* L) { return change_tendon(L, -1, LengthUnit::Metres); }
-int model_lengthen_tendon_percent(lua_State* L) { return change_tendon(L, +1, LengthUnit::Percent); }
-int model_shorten_tendon_percent(lua_State* L) { return change_tendon(L, -1, LengthUnit::Percent); }
-int model_change_fiber_length(lua_State* L) {
-  return apply_and_return(
-      L, ChangeFiberLength{luaL_checkstring(L, 2), luaL_checknumber(L, 3), LengthUnit::Metres});
-}
-int model_change_fiber_length_percent(lua_State* L) {
-  return apply_and_return(
-      L, ChangeFiberLength{luaL_checkstring(L, 2), luaL_checknumber(L, 3), LengthUnit::Percent});
-}
-int model_tenotomy(lua_State* L) { return apply_and_return(L, Tenotomy{luaL_checkstring(L, 2), true}); }
-int model_reverse_tenotomy(lua_State* L) {
-  return apply_and_return(L, Tenotomy{luaL_checkstring(L, 2), false});
-}
-
-std::string string_field(lua_State* L, int table, const char* key, const char* what) {
-  if (lua_getfield(L, table, key) != LUA_TSTRING) luaL_error(L, "%s needs %s = NAME", what, key);
-  std::string value = lua_tostring(L, -1);
-  lua_pop(L, 1);
-  return value;
-}
-
-int model_add_point(lua_State* L) {
-  luaL_checktype(L, 4, LUA_TTABLE);
-  AddPathPoint op{luaL_checkstring(L, 2), index_argument(L, 3),
-                  string_field(L, 4, "segment", "add_point"), {}};
-  lua_getfield(L, 4, "point");
-  op.position = vector3(L, -1, "point");
-  lua_pop(L, 1);
-  return apply_and_return(L, op);
-}
-int model_move_point(lua_State* L) {
-  return apply_and_return(L, MovePathPoint{luaL_checkstring(L, 2), index_argument(L, 3),
-                                           vector3(L, 4, "the position")});
-}
-int model_delete_point(lua_State* L) {
-  return apply_and_return(L, DeletePathPoint{luaL_checkstring(L, 2), index_argument(L, 3)});
-}
-int model_set_point_segment(lua_State* L) {
-  return apply_and_return(L, SetPointSegment{luaL_checkstring(L, 2), index_argument(L, 3),
-                                             luaL_checkstring(L, 4)});
-}
-int model_set_point_range(lua_State* L) {
-  ScriptModel& m = *check_model(L, 1);
-  const std::string coordinate = luaL_checkstring(L, 4);
-  const Coordinate& c = m.model().coordinates[coordinate_index(m.model(), coordinate)];
-  return apply_and_return(
-      L, SetPointRange{luaL_checkstring(L, 2), index_argument(L, 3), coordinate,
-                       from_user(c, luaL_checknumber(L, 5)), from_user(c, luaL_checknumber(L, 6))});
-}
-int model_clear_point_range(lua_State* L) {
-  return apply_and_return(L, ClearPointRange{luaL_checkstring(L, 2), index_argument(L, 3),
-                                             luaL_optstring(L, 4, "")});
-}
-
-// m:transfer("TIBPOST", {segment = "calcn", point = {x, y, z}}) moves the insertion;
-// {segment =, points = {3, 4}, positions = {{...}, {...}}} moves the listed points.
-int model_transfer(lua_State* L) {
-  luaL_checktype(L, 3, LUA_TTABLE);
-  TendonTransfer op{luaL_checkstring(L, 2), string_field(L, 3, "segment", "transfer"), {}, {}};
-  if (lua_getfield(L, 3, "point") == LUA_TTABLE) {
-    op.positions.push_back(vector3(L, -1, "point"));
-    lua_pop(L, 1);
-  } else {
-    lua_pop(L, 1);
-    if (lua_getfield(L, 3, "points") != LUA_TTABLE || lua_getfield(L, 3, "positions") != LUA_TTABLE) {
-      luaL_error(L, "transfer needs point = {x, y, z}, or points = {...} and positions = {...}");
-    }
-    const lua_Integer n = luaL_len(L, -2);
-    if (luaL_len(L, -1) != n) luaL_error(L, "transfer needs one position per point");
-    for (lua_Integer i = 1; i <= n; ++i) {
-      lua_geti(L, -2, i);
-      op.points.push_back(static_cast<int>(luaL_checkinteger(L, -1)) - 1);
-      lua_pop(L, 1);
-      lua_geti(L, -1, i);
-      op.positions.push_back(vector3(L, -1, "positions[i]"));
-      lua_pop(L, 1);
-    }
-    lua_pop(L, 2);
-  }
-  return apply_and_return(L, op);
-}
-int model_restore_muscle(lua_State* L) {
-  return apply_and_return(L, RestoreMuscle{luaL_checkstring(L, 2)});
-}
-int model_move_function_point(lua_State* L) {
-  return apply_and_return(L, MoveFunctionPoint{luaL_checkstring(L, 2), index_argument(L, 3),
-                                               luaL_checknumber(L, 4), luaL_checknumber(L, 5)});
-}
-int model_add_function_point(lua_State* L) {
-  return apply_and_return(
-      L, AddFunctionPoint{luaL_checkstring(L, 2), luaL_checknumber(L, 3), luaL_checknumber(L, 4)});
-}
-int model_delete_function_point(lua_State* L) {
-  return apply_and_return(L, DeleteFunctionPoint{luaL_checkstring(L, 2), index_argument(L, 3)});
-}
-
-int dof_argument(lua_State* L, int arg) {
-  const std::string name = luaL_checkstring(L, arg);
-  for (int dof = 0; dof < kDofCount; ++dof) {
-    if (name == dof_name(dof)) return dof;
-  }
-  return luaL_error(L, "'%s' is not one of tx, ty, tz, r1, r2, r3", name.c_str());
-}
-
-int model_set_joint_constant(lua_State* L) {
-  const int dof = dof_argument(L, 3);
-  const double value = luaL_checknumber(L, 5);
-  return apply_and_return(
-      L, SetJointConstant{luaL_checkstring(L, 2), dof, index_argument(L, 4),
-                          Joint::is_rotation(dof) ? degrees_to_radians(value) : value});
-}
-int model_set_joint_axis(lua_State* L) {
-  const int dof = dof_argument(L, 3);
-  if (!Joint::is_rotation(dof)) luaL_error(L, "an axis belongs to r1, r2 or r3");
-  return apply_and_return(
-      L, SetJointAxis{luaL_checkstring(L, 2), dof - kR1, vector3(L, 4, "the axis")});
-}
-
-int model_undo(lua_State* L) {
-  ScriptModel& m = *check_model(L, 1);
-  if (!m.session.can_undo()) throw std::runtime_error("nothing to undo");
-  m.session.undo();
-  m.changed();
-  return 0;
-}
-int model_redo(lua_State* L) {
-  ScriptModel& m = *check_model(L, 1);
-  if (!m.session.can_redo()) throw std::runtime_error("nothing to redo");
-  m.session.redo();
-  m.changed();
-  return 0;
-}
-int model_procedure(lua_State* L) {
-  const std::string text = check_model(L, 1)->session.procedure();
-  lua_pushlstring(L, text.data(), text.size());
-  return 1;
-}
-int model_save_procedure(lua_State* L) {
-  const std::string path = ScriptSandbox::of(L).writable(luaL_checkstring(L, 2));
-  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-  write_file_atomically(path, check_model(L, 1)->session.procedure());
-  return 0;
-}
-
 // ---- Muscle -------------------------------------------------------------------
 
 const MuscleTendonEquilibrium& equilibrium(const MuscleHandle& h) {
@@ -768,7 +339,9 @@ void check_parameter(MuscleParameter p, double value) {
                              format_number(value));
   };
   switch (p) {
-    case MuscleParameter::MaxForce: if (value < 0) fail("zero or more"); break;
+    case MuscleParameter::MaxForce:
+      if (value < 0) fail("zero or more");
+      break;
     case MuscleParameter::OptimalFiberLength:
     case MuscleParameter::TendonSlackLength:
       if (!(value > 0)) fail("greater than zero (metres)");
@@ -776,8 +349,11 @@ void check_parameter(MuscleParameter p, double value) {
     case MuscleParameter::PennationAngle:
       if (value < 0 || value >= 90) fail("at least 0 and below 90 degrees");
       break;
-    case MuscleParameter::Activation: if (value < 0 || value > 1) fail("between 0 and 1"); break;
-    default: break;
+    case MuscleParameter::Activation:
+      if (value < 0 || value > 1) fail("between 0 and 1");
+      break;
+    default:
+      break;
   }
 }
 
@@ -791,10 +367,9 @@ int muscle_newindex_metamethod(lua_State* L) {
   const double value = lua_tonumber(L, 3);
   check_parameter(p->parameter, value);
   (void)m;
-  h.model->apply(SetMuscleParameter{h.name, p->parameter,
-                                    p->parameter == MuscleParameter::PennationAngle
-                                        ? degrees_to_radians(value)
-                                        : value});
+  h.model->apply(SetMuscleParameter{
+      h.name, p->parameter,
+      p->parameter == MuscleParameter::PennationAngle ? degrees_to_radians(value) : value});
   return 0;
 }
 
@@ -858,24 +433,25 @@ const luaL_Reg kModelMethods[] = {
     {"save_procedure", protect<model_save_procedure>},
     {nullptr, nullptr}};
 
-const luaL_Reg kMuscleMethods[] = {
-    {"length", protect<muscle_length>},
-    {"fiber_length", protect<muscle_fiber_length>},
-    {"force", protect<muscle_force>},
-    {"active_force", protect<muscle_active_force>},
-    {"passive_force", protect<muscle_passive_force>},
-    {"moment_arm", protect<muscle_moment_arm>},
-    {"moment", protect<muscle_moment>},
-    {nullptr, nullptr}};
+const luaL_Reg kMuscleMethods[] = {{"length", protect<muscle_length>},
+                                   {"fiber_length", protect<muscle_fiber_length>},
+                                   {"force", protect<muscle_force>},
+                                   {"active_force", protect<muscle_active_force>},
+                                   {"passive_force", protect<muscle_passive_force>},
+                                   {"moment_arm", protect<muscle_moment_arm>},
+                                   {"moment", protect<muscle_moment>},
+                                   {nullptr, nullptr}};
 
-const luaL_Reg kModuleFunctions[] = {
-    {"load_default", protect<load_default>},
-    {"load", protect<load>},
-    {"write_csv", protect<write_csv>},
-    {"write_json", protect<write_json>},
-    {nullptr, nullptr}};
+const luaL_Reg kModuleFunctions[] = {{"load_default", protect<load_default>},
+                                     {"load", protect<load>},
+                                     {"write_csv", protect<write_csv>},
+                                     {"write_json", protect<write_json>},
+                                     {nullptr, nullptr}};
 
 }  // namespace
+}  // namespace lua
+
+using namespace lua;
 
 void open_reconsim_api(lua_State* L) {
   new_type(L, kModelType, kModelMethods, destroy<ModelHandle>, model_tostring);
@@ -901,7 +477,8 @@ std::vector<std::string> lua_api_names() {
   for (const luaL_Reg* r = kModuleFunctions; r->name; ++r) {
     names.push_back(std::string("reconsim.") + r->name);
   }
-  for (const luaL_Reg* r = kModelMethods; r->name; ++r) names.push_back(std::string("Model:") + r->name);
+  for (const luaL_Reg* r = kModelMethods; r->name; ++r)
+    names.push_back(std::string("Model:") + r->name);
   for (const luaL_Reg* r = kMuscleMethods; r->name; ++r) {
     names.push_back(std::string("Muscle:") + r->name);
   }

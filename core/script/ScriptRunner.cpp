@@ -5,8 +5,8 @@
 #include <lualib.h>
 
 #include <cctype>
-#include <cstdio>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
@@ -127,9 +127,15 @@ int text_only_load(lua_State* L) {
   const int arguments = lua_gettop(L);
   lua_pushvalue(L, lua_upvalueindex(1));  // the original load
   lua_pushvalue(L, 1);
-  if (arguments >= 2) lua_pushvalue(L, 2); else lua_pushnil(L);
+  if (arguments >= 2)
+    lua_pushvalue(L, 2);
+  else
+    lua_pushnil(L);
   lua_pushliteral(L, "t");
-  if (arguments >= 4) lua_pushvalue(L, 4); else lua_pushnil(L);
+  if (arguments >= 4)
+    lua_pushvalue(L, 4);
+  else
+    lua_pushnil(L);
   lua_call(L, 4, LUA_MULTRET);
   return lua_gettop(L) - arguments;
 }
@@ -141,8 +147,8 @@ int checked_open(lua_State* L) {
   std::string error;
   try {
     const bool writes = std::string(mode).find_first_of("wa+") != std::string::npos;
-    const std::string full = writes ? context(L).sandbox.writable(path)
-                                    : context(L).sandbox.readable(path);
+    const std::string full =
+        writes ? context(L).sandbox.writable(path) : context(L).sandbox.readable(path);
     if (writes) fs::create_directories(fs::path(full).parent_path());
   } catch (const std::exception& e) {
     error = e.what();
@@ -218,8 +224,9 @@ int sandboxed_require(lua_State* L) {
   }
   const fs::path file = fs::path(context(L).sandbox.script_dir()) / (relative + ".lua");
   if (!fs::is_regular_file(file)) {
-    return luaL_error(L, "module '%s' not found: only 'reconsim' and Lua files beside the "
-                         "script can be required (no %s)",
+    return luaL_error(L,
+                      "module '%s' not found: only 'reconsim' and Lua files beside the "
+                      "script can be required (no %s)",
                       name.c_str(), file.string().c_str());
   }
   if (luaL_loadfilex(L, file.string().c_str(), "t") != LUA_OK) return lua_error(L);
@@ -313,7 +320,9 @@ ScriptResult run_chunk(const ScriptOptions& options, const std::string& script_d
 
 }  // namespace
 
-ScriptSandbox& ScriptSandbox::of(lua_State* L) { return context(L).sandbox; }
+ScriptSandbox& ScriptSandbox::of(lua_State* L) {
+  return context(L).sandbox;
+}
 
 ScriptRunner::ScriptRunner(ScriptOptions options) : options_(std::move(options)) {}
 

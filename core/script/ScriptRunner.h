@@ -13,12 +13,12 @@ struct lua_State;
 namespace reconsim {
 
 struct ScriptOptions {
-  std::string output_dir = "out";         // scripts may write only below it
-  std::vector<std::string> read_dirs;     // and read below these (plus the script's folder)
-  double timeout_seconds = 60.0;          // wall clock, checked every few thousand instructions
+  std::string output_dir = "out";      // scripts may write only below it
+  std::vector<std::string> read_dirs;  // and read below these (plus the script's folder)
+  double timeout_seconds = 60.0;       // wall clock, checked every few thousand instructions
   std::size_t max_memory_bytes = std::size_t{1} << 30;
-  std::vector<std::string> arguments;     // the script's `arg` table (arg[1], ...)
-  std::string default_model;              // what reconsim.load_default() loads
+  std::vector<std::string> arguments;  // the script's `arg` table (arg[1], ...)
+  std::string default_model;           // what reconsim.load_default() loads
 };
 
 struct ScriptResult {

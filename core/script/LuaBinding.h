@@ -1,0 +1,167 @@
+// Shared by the files of the Lua binding (not part of the public API): the
+// types scripts hold, their checked access, and the conversion of C++ errors.
+#pragma once
+
+#include <lauxlib.h>
+#include <lua.h>
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "io/NumberFormat.h"
+#include "model/Evaluation.h"
+#include "model/Units.h"
+#include "surgery/SurgerySession.h"
+
+namespace reconsim::lua {
+
+inline const char* const kModelType = "reconsim.Model";
+inline const char* const kMuscleType = "reconsim.Muscle";
+
+// A model as scripts hold it: the description and a pose, evaluated when asked.
+// Edits go through a SurgerySession, so they can be undone and written out as a
+// procedure that replays them.
+struct ScriptModel {
+  SurgerySession session;
+  State state;
+  bool evaluated = false;
+
+  explicit ScriptModel(Model m) : session(std::move(m)), state(session.model()) {}
+  const Model& model() const { return session.model(); }
+  State& evaluated_state() {
+    if (!evaluated) {
+      evaluate_pose(model(), state);
+      evaluated = true;
+    }
+    return state;
+  }
+  void changed() { evaluated = false; }
+  void apply(const Operation& op) {
+    session.apply(op);
+    changed();
+  }
+};
+
+using ModelHandle = std::shared_ptr<ScriptModel>;
+
+// A muscle of a model, found again by name on each use: after the muscle is
+// removed the handle reports that instead of reaching freed memory.
+struct MuscleHandle {
+  ModelHandle model;
+  std::string name;
+};
+
+// C++ exceptions become Lua errors carrying their message. Lua's own errors (a
+// failed luaL_check...) pass through untouched.
+template <int (*Function)(lua_State*)>
+int protect(lua_State* L) {
+  std::string message;
+  try {
+    return Function(L);
+  } catch (const std::exception& error) {
+    message = error.what();
+  }
+  return luaL_error(L, "%s", message.c_str());
+}
+
+inline ModelHandle& check_model(lua_State* L, int index) {
+  return *static_cast<ModelHandle*>(luaL_checkudata(L, index, kModelType));
+}
+
+inline int muscle_index(const MuscleHandle& h) {
+  const int m = h.model->model().find_muscle(h.name);
+  if (m < 0) throw std::runtime_error("expired muscle: " + h.name + " is no longer in the model");
+  return m;
+}
+
+inline MuscleHandle& check_muscle(lua_State* L, int index) {
+  return *static_cast<MuscleHandle*>(luaL_checkudata(L, index, kMuscleType));
+}
+
+inline int coordinate_index(const Model& model, const std::string& name) {
+  const int c = model.find_coordinate(name);
+  if (c < 0) throw std::runtime_error("unknown coordinate '" + name + "'");
+  return c;
+}
+
+inline int muscle_by_name(const Model& model, const std::string& name) {
+  const int m = model.find_muscle(name);
+  if (m < 0) throw std::runtime_error("unknown muscle '" + name + "'");
+  return m;
+}
+
+// Degrees as the script wrote them: the shortest decimal that converts to the same
+// radians, so that m:get() after m:set(-30) gives -30, not -29.999999999999996.
+inline double to_user(const Coordinate& c, double si) {
+  if (c.kind != CoordinateKind::Rotational) return si;
+  return std::stod(format_scaled(si, radians_to_degrees(1.0)));
+}
+inline double from_user(const Coordinate& c, double value) {
+  return c.kind == CoordinateKind::Rotational ? degrees_to_radians(value) : value;
+}
+
+inline void push_model(lua_State* L, Model model) {
+  auto* handle = static_cast<ModelHandle*>(lua_newuserdatauv(L, sizeof(ModelHandle), 0));
+  new (handle) ModelHandle(std::make_shared<ScriptModel>(std::move(model)));
+  luaL_setmetatable(L, kModelType);
+}
+
+inline void push_muscle(lua_State* L, const ModelHandle& model, const std::string& name) {
+  auto* handle = static_cast<MuscleHandle*>(lua_newuserdatauv(L, sizeof(MuscleHandle), 0));
+  new (handle) MuscleHandle{model, name};
+  luaL_setmetatable(L, kMuscleType);
+}
+
+template <class T>
+int destroy(lua_State* L) {
+  static_cast<T*>(lua_touserdata(L, 1))->~T();
+  return 0;
+}
+
+inline std::vector<std::string> string_list(lua_State* L, int index, const char* what) {
+  luaL_checktype(L, index, LUA_TTABLE);
+  std::vector<std::string> items;
+  const lua_Integer n = luaL_len(L, index);
+  for (lua_Integer i = 1; i <= n; ++i) {
+    lua_geti(L, index, i);
+    if (lua_type(L, -1) != LUA_TSTRING) {
+      luaL_error(L, "%s[%d] must be a name (a string)", what, static_cast<int>(i));
+    }
+    items.emplace_back(lua_tostring(L, -1));
+    lua_pop(L, 1);
+  }
+  return items;
+}
+
+// The functions each file registers (LuaApi.cpp builds the tables).
+int write_csv(lua_State* L);
+int write_json(lua_State* L);
+int model_lengthen_tendon(lua_State* L);
+int model_shorten_tendon(lua_State* L);
+int model_lengthen_tendon_percent(lua_State* L);
+int model_shorten_tendon_percent(lua_State* L);
+int model_change_fiber_length(lua_State* L);
+int model_change_fiber_length_percent(lua_State* L);
+int model_tenotomy(lua_State* L);
+int model_reverse_tenotomy(lua_State* L);
+int model_add_point(lua_State* L);
+int model_move_point(lua_State* L);
+int model_delete_point(lua_State* L);
+int model_set_point_segment(lua_State* L);
+int model_set_point_range(lua_State* L);
+int model_clear_point_range(lua_State* L);
+int model_transfer(lua_State* L);
+int model_restore_muscle(lua_State* L);
+int model_move_function_point(lua_State* L);
+int model_add_function_point(lua_State* L);
+int model_delete_function_point(lua_State* L);
+int model_set_joint_constant(lua_State* L);
+int model_set_joint_axis(lua_State* L);
+int model_undo(lua_State* L);
+int model_redo(lua_State* L);
+int model_procedure(lua_State* L);
+int model_save_procedure(lua_State* L);
+
+}  // namespace reconsim::lua

@@ -1,0 +1,202 @@
+// The surgical edits of a Lua model: each one an operation of its SurgerySession,
+// so it can be undone and appears in the procedure.
+#include <filesystem>
+#include <sstream>
+
+#include "io/ModelWriter.h"
+#include "script/LuaBinding.h"
+#include "script/ScriptRunner.h"
+
+namespace reconsim::lua {
+
+// ---- surgery: each edit is an operation of the session -----------------------
+
+static Eigen::Vector3d vector3(lua_State* L, int index, const char* what) {
+  index = lua_absindex(L, index);
+  if (!lua_istable(L, index) || luaL_len(L, index) != 3) {
+    luaL_error(L, "%s must be a table of 3 numbers {x, y, z}", what);
+  }
+  Eigen::Vector3d v;
+  for (int i = 0; i < 3; ++i) {
+    lua_geti(L, index, i + 1);
+    if (!lua_isnumber(L, -1)) luaL_error(L, "%s must be a table of 3 numbers {x, y, z}", what);
+    v[i] = lua_tonumber(L, -1);
+    lua_pop(L, 1);
+  }
+  return v;
+}
+
+// A 1-based point or knot index from Lua, 0-based for C++.
+static int index_argument(lua_State* L, int arg) {
+  return static_cast<int>(luaL_checkinteger(L, arg)) - 1;
+}
+
+template <class Op>
+int apply_and_return(lua_State* L, const Op& op) {
+  check_model(L, 1)->apply(op);
+  return 0;
+}
+
+static int change_tendon(lua_State* L, double sign, LengthUnit unit) {
+  return apply_and_return(
+      L, ChangeTendonLength{luaL_checkstring(L, 2), sign * luaL_checknumber(L, 3), unit});
+}
+int model_lengthen_tendon(lua_State* L) {
+  return change_tendon(L, +1, LengthUnit::Metres);
+}
+int model_shorten_tendon(lua_State* L) {
+  return change_tendon(L, -1, LengthUnit::Metres);
+}
+int model_lengthen_tendon_percent(lua_State* L) {
+  return change_tendon(L, +1, LengthUnit::Percent);
+}
+int model_shorten_tendon_percent(lua_State* L) {
+  return change_tendon(L, -1, LengthUnit::Percent);
+}
+int model_change_fiber_length(lua_State* L) {
+  return apply_and_return(
+      L, ChangeFiberLength{luaL_checkstring(L, 2), luaL_checknumber(L, 3), LengthUnit::Metres});
+}
+int model_change_fiber_length_percent(lua_State* L) {
+  return apply_and_return(
+      L, ChangeFiberLength{luaL_checkstring(L, 2), luaL_checknumber(L, 3), LengthUnit::Percent});
+}
+int model_tenotomy(lua_State* L) {
+  return apply_and_return(L, Tenotomy{luaL_checkstring(L, 2), true});
+}
+int model_reverse_tenotomy(lua_State* L) {
+  return apply_and_return(L, Tenotomy{luaL_checkstring(L, 2), false});
+}
+
+static std::string string_field(lua_State* L, int table, const char* key, const char* what) {
+  if (lua_getfield(L, table, key) != LUA_TSTRING) luaL_error(L, "%s needs %s = NAME", what, key);
+  std::string value = lua_tostring(L, -1);
+  lua_pop(L, 1);
+  return value;
+}
+
+int model_add_point(lua_State* L) {
+  luaL_checktype(L, 4, LUA_TTABLE);
+  AddPathPoint op{
+      luaL_checkstring(L, 2), index_argument(L, 3), string_field(L, 4, "segment", "add_point"), {}};
+  lua_getfield(L, 4, "point");
+  op.position = vector3(L, -1, "point");
+  lua_pop(L, 1);
+  return apply_and_return(L, op);
+}
+int model_move_point(lua_State* L) {
+  return apply_and_return(L, MovePathPoint{luaL_checkstring(L, 2), index_argument(L, 3),
+                                           vector3(L, 4, "the position")});
+}
+int model_delete_point(lua_State* L) {
+  return apply_and_return(L, DeletePathPoint{luaL_checkstring(L, 2), index_argument(L, 3)});
+}
+int model_set_point_segment(lua_State* L) {
+  return apply_and_return(
+      L, SetPointSegment{luaL_checkstring(L, 2), index_argument(L, 3), luaL_checkstring(L, 4)});
+}
+int model_set_point_range(lua_State* L) {
+  ScriptModel& m = *check_model(L, 1);
+  const std::string coordinate = luaL_checkstring(L, 4);
+  const Coordinate& c = m.model().coordinates[coordinate_index(m.model(), coordinate)];
+  return apply_and_return(
+      L, SetPointRange{luaL_checkstring(L, 2), index_argument(L, 3), coordinate,
+                       from_user(c, luaL_checknumber(L, 5)), from_user(c, luaL_checknumber(L, 6))});
+}
+int model_clear_point_range(lua_State* L) {
+  return apply_and_return(
+      L, ClearPointRange{luaL_checkstring(L, 2), index_argument(L, 3), luaL_optstring(L, 4, "")});
+}
+
+// m:transfer("TIBPOST", {segment = "calcn", point = {x, y, z}}) moves the insertion;
+// {segment =, points = {3, 4}, positions = {{...}, {...}}} moves the listed points.
+int model_transfer(lua_State* L) {
+  luaL_checktype(L, 3, LUA_TTABLE);
+  TendonTransfer op{luaL_checkstring(L, 2), string_field(L, 3, "segment", "transfer"), {}, {}};
+  if (lua_getfield(L, 3, "point") == LUA_TTABLE) {
+    op.positions.push_back(vector3(L, -1, "point"));
+    lua_pop(L, 1);
+  } else {
+    lua_pop(L, 1);
+    if (lua_getfield(L, 3, "points") != LUA_TTABLE ||
+        lua_getfield(L, 3, "positions") != LUA_TTABLE) {
+      luaL_error(L, "transfer needs point = {x, y, z}, or points = {...} and positions = {...}");
+    }
+    const lua_Integer n = luaL_len(L, -2);
+    if (luaL_len(L, -1) != n) luaL_error(L, "transfer needs one position per point");
+    for (lua_Integer i = 1; i <= n; ++i) {
+      lua_geti(L, -2, i);
+      op.points.push_back(static_cast<int>(luaL_checkinteger(L, -1)) - 1);
+      lua_pop(L, 1);
+      lua_geti(L, -1, i);
+      op.positions.push_back(vector3(L, -1, "positions[i]"));
+      lua_pop(L, 1);
+    }
+    lua_pop(L, 2);
+  }
+  return apply_and_return(L, op);
+}
+int model_restore_muscle(lua_State* L) {
+  return apply_and_return(L, RestoreMuscle{luaL_checkstring(L, 2)});
+}
+int model_move_function_point(lua_State* L) {
+  return apply_and_return(L, MoveFunctionPoint{luaL_checkstring(L, 2), index_argument(L, 3),
+                                               luaL_checknumber(L, 4), luaL_checknumber(L, 5)});
+}
+int model_add_function_point(lua_State* L) {
+  return apply_and_return(
+      L, AddFunctionPoint{luaL_checkstring(L, 2), luaL_checknumber(L, 3), luaL_checknumber(L, 4)});
+}
+int model_delete_function_point(lua_State* L) {
+  return apply_and_return(L, DeleteFunctionPoint{luaL_checkstring(L, 2), index_argument(L, 3)});
+}
+
+static int dof_argument(lua_State* L, int arg) {
+  const std::string name = luaL_checkstring(L, arg);
+  for (int dof = 0; dof < kDofCount; ++dof) {
+    if (name == dof_name(dof)) return dof;
+  }
+  return luaL_error(L, "'%s' is not one of tx, ty, tz, r1, r2, r3", name.c_str());
+}
+
+int model_set_joint_constant(lua_State* L) {
+  const int dof = dof_argument(L, 3);
+  const double value = luaL_checknumber(L, 5);
+  return apply_and_return(
+      L, SetJointConstant{luaL_checkstring(L, 2), dof, index_argument(L, 4),
+                          Joint::is_rotation(dof) ? degrees_to_radians(value) : value});
+}
+int model_set_joint_axis(lua_State* L) {
+  const int dof = dof_argument(L, 3);
+  if (!Joint::is_rotation(dof)) luaL_error(L, "an axis belongs to r1, r2 or r3");
+  return apply_and_return(
+      L, SetJointAxis{luaL_checkstring(L, 2), dof - kR1, vector3(L, 4, "the axis")});
+}
+
+int model_undo(lua_State* L) {
+  ScriptModel& m = *check_model(L, 1);
+  if (!m.session.can_undo()) throw std::runtime_error("nothing to undo");
+  m.session.undo();
+  m.changed();
+  return 0;
+}
+int model_redo(lua_State* L) {
+  ScriptModel& m = *check_model(L, 1);
+  if (!m.session.can_redo()) throw std::runtime_error("nothing to redo");
+  m.session.redo();
+  m.changed();
+  return 0;
+}
+int model_procedure(lua_State* L) {
+  const std::string text = check_model(L, 1)->session.procedure();
+  lua_pushlstring(L, text.data(), text.size());
+  return 1;
+}
+int model_save_procedure(lua_State* L) {
+  const std::string path = ScriptSandbox::of(L).writable(luaL_checkstring(L, 2));
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  write_file_atomically(path, check_model(L, 1)->session.procedure());
+  return 0;
+}
+
+}  // namespace reconsim::lua
