@@ -17,7 +17,7 @@ Eigen::Vector3d point_in_root(const PathPoint& point, const State& state) {
 double muscle_tendon_length(const Model& model, int muscle, const State& state) {
   double length = 0.0;
   bool have_previous = false;
-  Eigen::Vector3d previous;
+  Eigen::Vector3d previous = Eigen::Vector3d::Zero();
   for (const PathPoint& point : model.muscles[muscle].points) {
     if (!is_point_active(point, state)) continue;
     const Eigen::Vector3d current = point_in_root(point, state);
@@ -50,7 +50,7 @@ namespace {
 template <class Visit>
 void for_each_line(const Model& model, int muscle, const State& state, Visit visit) {
   bool have_previous = false;
-  Eigen::Vector3d previous;
+  Eigen::Vector3d previous = Eigen::Vector3d::Zero();
   int previous_segment = -1;
   for (const PathPoint& point : model.muscles[muscle].points) {
     if (!is_point_active(point, state)) continue;
