@@ -140,15 +140,14 @@ int text_only_load(lua_State* L) {
   return lua_gettop(L) - arguments;
 }
 
-// io.open and io.lines with the sandbox's read and write rules.
-int checked_open(lua_State* L) {
+// io.open and io.lines with the sandbox's read and write rules: the path (argument
+// 1) is checked, then the library's own function (upvalue 1) does the work.
+int call_if_allowed(lua_State* L, bool writes) {
   const char* path = luaL_checkstring(L, 1);
-  const char* mode = luaL_optstring(L, 2, "r");
   std::string error;
   try {
-    const bool writes = std::string(mode).find_first_of("wa+") != std::string::npos;
-    const std::string full =
-        writes ? context(L).sandbox.writable(path) : context(L).sandbox.readable(path);
+    const ScriptSandbox& sandbox = context(L).sandbox;
+    const std::string full = writes ? sandbox.writable(path) : sandbox.readable(path);
     if (writes) fs::create_directories(fs::path(full).parent_path());
   } catch (const std::exception& e) {
     error = e.what();
@@ -160,19 +159,14 @@ int checked_open(lua_State* L) {
   return lua_gettop(L);
 }
 
+int checked_open(lua_State* L) {
+  const std::string mode = luaL_optstring(L, 2, "r");
+  return call_if_allowed(L, mode.find_first_of("wa+") != std::string::npos);
+}
+
 int checked_lines(lua_State* L) {
   if (lua_isnoneornil(L, 1)) return luaL_error(L, "io.lines needs a file name in scripts");
-  std::string error;
-  try {
-    context(L).sandbox.readable(luaL_checkstring(L, 1));
-  } catch (const std::exception& e) {
-    error = e.what();
-  }
-  if (!error.empty()) return luaL_error(L, "%s", error.c_str());
-  lua_pushvalue(L, lua_upvalueindex(1));
-  lua_insert(L, 1);
-  lua_call(L, lua_gettop(L) - 1, LUA_MULTRET);
-  return lua_gettop(L);
+  return call_if_allowed(L, false);
 }
 
 void restrict_io(lua_State* L) {

@@ -356,7 +356,7 @@ TEST_F(Operations, CuttingTwiceIsRejected) {
   EXPECT_TRUE(model_differences(model(), cut).empty());
 }
 
-TEST_F(Operations, UndoAndRedoWithNothingToDoThrowLogicError) {
+TEST_F(Operations, UndoAndRedoWithNothingLeftThrowLogicError) {
   EXPECT_FALSE(session.can_undo());
   EXPECT_FALSE(session.can_redo());
   EXPECT_THROW(session.undo(), std::logic_error);
