@@ -333,30 +333,6 @@ int muscle_index_metamethod(lua_State* L) {
   return 1;
 }
 
-void check_parameter(MuscleParameter p, double value) {
-  auto fail = [&](const char* rule) {
-    throw std::runtime_error(std::string(to_string(p)) + " must be " + rule + "; got " +
-                             format_number(value));
-  };
-  switch (p) {
-    case MuscleParameter::MaxForce:
-      if (value < 0) fail("zero or more");
-      break;
-    case MuscleParameter::OptimalFiberLength:
-    case MuscleParameter::TendonSlackLength:
-      if (!(value > 0)) fail("greater than zero (metres)");
-      break;
-    case MuscleParameter::PennationAngle:
-      if (value < 0 || value >= 90) fail("at least 0 and below 90 degrees");
-      break;
-    case MuscleParameter::Activation:
-      if (value < 0 || value > 1) fail("between 0 and 1");
-      break;
-    default:
-      break;
-  }
-}
-
 int muscle_newindex_metamethod(lua_State* L) {
   MuscleHandle& h = check_muscle(L, 1);
   const std::string key = luaL_checkstring(L, 2);
@@ -365,8 +341,8 @@ int muscle_newindex_metamethod(lua_State* L) {
   if (!p) luaL_error(L, "a muscle's '%s' cannot be set", key.c_str());
   if (!lua_isnumber(L, 3)) luaL_error(L, "%s must be a number", key.c_str());
   const double value = lua_tonumber(L, 3);
-  check_parameter(p->parameter, value);
   (void)m;
+  // The session validates the value, with the same rules as the muscle file.
   h.model->apply(SetMuscleParameter{
       h.name, p->parameter,
       p->parameter == MuscleParameter::PennationAngle ? degrees_to_radians(value) : value});

@@ -95,7 +95,9 @@ double changed_length(double old, double amount, LengthUnit unit) {
 void check_parameter(MuscleParameter p, double v) {
   check_finite(v, to_string(p));
   switch (p) {
-    case MuscleParameter::MaxForce:
+    case MuscleParameter::MaxForce:  // as the muscle file allows: a muscle may have none
+      if (!(v >= 0.0)) fail("max_force must be zero or more (got " + lua_number(v) + ")");
+      break;
     case MuscleParameter::OptimalFiberLength:
     case MuscleParameter::TendonSlackLength:
     case MuscleParameter::MaxContractionVelocity:

@@ -29,9 +29,9 @@ fails("needs a number 'step'", m.sweep, m, {coord = "ankle_angle", from = 0, to 
 fails("must be a table of 3 numbers", m.move_point, m, "SOL", 1, {1, 2})
 -- Out-of-range values.
 fails("outside its range [-90, 0]", m.set, m, "knee_angle", 30)
-fails("greater than zero", function() m:muscle("SOL").tendon_slack_length = -1 end)
-fails("between 0 and 1", function() m:muscle("SOL").activation = 2 end)
-fails("below 90 degrees", function() m:muscle("SOL").pennation_angle = 95 end)
+fails("tendon_slack_length must be positive", function() m:muscle("SOL").tendon_slack_length = -1 end)
+fails("activation must be in [0, 1]", function() m:muscle("SOL").activation = 2 end)
+fails("pennation_angle must be in [0, 90) degrees", function() m:muscle("SOL").pennation_angle = 95 end)
 fails("backwards", m.sweep, m, {coord = "ankle_angle", from = 0, to = -10, step = 1, muscles = {"SOL"}})
 fails("SOL", m.shorten_tendon, m, "SOL", 1.0)        -- the slack length would be negative
 fails("nothing to undo", m.undo, m)

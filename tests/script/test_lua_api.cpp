@@ -140,9 +140,9 @@ TEST_F(LuaApi, BadArgumentsGiveClearErrors) {
   expect_error(m + "m:get('x')", "unknown coordinate 'x'");
   expect_error(m + "m:set('knee_angle', 30)", "knee_angle = 30 is outside its range [-90, 0]");
   expect_error(m + "m:set('knee_angle', 'abc')", "number expected");
-  expect_error(m + "m:muscle('SOL').tendon_slack_length = -1", "must be greater than zero");
-  expect_error(m + "m:muscle('SOL').activation = 2", "between 0 and 1");
-  expect_error(m + "m:muscle('SOL').pennation_angle = 95", "below 90 degrees");
+  expect_error(m + "m:muscle('SOL').tendon_slack_length = -1", "tendon_slack_length must be positive");
+  expect_error(m + "m:muscle('SOL').activation = 2", "activation must be in [0, 1]");
+  expect_error(m + "m:muscle('SOL').pennation_angle = 95", "pennation_angle must be in [0, 90) degrees");
   expect_error(m + "m:muscle('SOL').max_force = 'strong'", "max_force must be a number");
   expect_error(m + "m:muscle('SOL').color = 1", "cannot be set");
   expect_error(m + "local x = m:muscle('SOL').colour", "no field or method 'colour'");
