@@ -336,12 +336,11 @@ int muscle_index_metamethod(lua_State* L) {
 int muscle_newindex_metamethod(lua_State* L) {
   MuscleHandle& h = check_muscle(L, 1);
   const std::string key = luaL_checkstring(L, 2);
-  const int m = muscle_index(h);
+  muscle_index(h);  // an expired handle fails before anything is set
   const ParameterProperty* p = find_property(key);
   if (!p) luaL_error(L, "a muscle's '%s' cannot be set", key.c_str());
   if (!lua_isnumber(L, 3)) luaL_error(L, "%s must be a number", key.c_str());
   const double value = lua_tonumber(L, 3);
-  (void)m;
   // The session validates the value, with the same rules as the muscle file.
   h.model->apply(SetMuscleParameter{
       h.name, p->parameter,

@@ -1,6 +1,10 @@
 // Paths the tests use, from compile definitions set in tests/CMakeLists.txt.
 #pragma once
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
 #include <string>
 
 namespace reconsim::test {
@@ -18,6 +22,18 @@ inline std::string fixture_1990_joint_file() {
 }
 inline std::string fixture_1990_muscle_file() {
   return fixture_dir() + "/delp1990/lower_limb_1990.msl";
+}
+
+// An empty folder for the running test, unique to this process and test; the
+// caller removes it in TearDown.
+inline std::filesystem::path fresh_test_dir(const std::string& prefix) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      (prefix + "_" + std::to_string(::getpid()) + "_" +
+       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
 }
 
 }  // namespace reconsim::test

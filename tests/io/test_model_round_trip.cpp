@@ -20,10 +20,7 @@ namespace fs = std::filesystem;
 class RoundTrip : public ::testing::Test {
  protected:
   void SetUp() override {
-    directory_ = fs::temp_directory_path() /
-                 ("reconsim_round_trip_" + std::to_string(::getpid()) + "_" +
-                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(directory_);
+    directory_ = test::fresh_test_dir("reconsim_round_trip");
   }
   void TearDown() override { fs::remove_all(directory_); }
 

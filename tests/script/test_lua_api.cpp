@@ -20,11 +20,7 @@ namespace fs = std::filesystem;
 class LuaApi : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("reconsim_lua_api_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = test::fresh_test_dir("reconsim_lua_api");
     options_.output_dir = (dir_ / "out").string();
     options_.default_model = test::shipped_model_dir();
     options_.read_dirs = {test::shipped_model_dir()};

@@ -17,10 +17,7 @@ namespace fs = std::filesystem;
 class Sandbox : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("reconsim_sandbox_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    dir_ = test::fresh_test_dir("reconsim_sandbox");
     fs::create_directories(dir_ / "scripts");
     options_.output_dir = (dir_ / "out").string();
     options_.default_model = test::shipped_model_dir();
