@@ -26,8 +26,13 @@ double dof_value(const Model& model, const Dof& dof, const State& state) {
   return sum;
 }
 
-RigidTransform joint_transform(const Model& model, const Joint& joint, const State& state) {
+namespace {
+
+// joint_transform(), leaving the transform after each step in `frames`.
+RigidTransform joint_transform_by_steps(const Model& model, const Joint& joint, const State& state,
+                                        JointStepFrames& frames) {
   RigidTransform t;
+  int k = 0;
   for (JointStep step : joint.order) {
     if (step == JointStep::Translation) {
       const Eigen::Vector3d offset(dof_value(model, joint.dofs[kTx], state),
@@ -41,8 +46,16 @@ RigidTransform joint_transform(const Model& model, const Joint& joint, const Sta
       // turned by the earlier steps.
       t.rotation = t.rotation * Eigen::AngleAxisd(angle, joint.axes[axis]).toRotationMatrix();
     }
+    frames.after[k++] = t;
   }
   return t;
+}
+
+}  // namespace
+
+RigidTransform joint_transform(const Model& model, const Joint& joint, const State& state) {
+  JointStepFrames frames;
+  return joint_transform_by_steps(model, joint, state, frames);
 }
 
 namespace {
@@ -57,17 +70,17 @@ Twist transform_twist(const RigidTransform& t, const Eigen::Vector3d& angular,
 
 // Adds, for each coordinate the joint depends on, the joint's partial velocity
 // (child relative to parent, in the parent's frame at its origin) to `out`,
-// mapped through `placed` and multiplied by `sign`.
-void add_joint_twists(const Model& model, const Joint& joint, const State& state,
-                      const RigidTransform& placed, double sign, Twist* out) {
-  RigidTransform prefix;  // the steps before the current one
-  for (JointStep step : joint.order) {
+// mapped through `placed` and multiplied by `sign`. `frames` are the joint's
+// transforms after each step at this pose (from update_kinematics).
+void add_joint_twists(const Model& model, const Joint& joint, const JointStepFrames& frames,
+                      const State& state, const RigidTransform& placed, double sign, Twist* out) {
+  const RigidTransform identity;
+  for (int k = 0; k < 4; ++k) {
+    const RigidTransform& prefix = k == 0 ? identity : frames.after[k - 1];  // steps before k
+    const JointStep step = joint.order[k];
     if (step == JointStep::Translation) {
-      Eigen::Vector3d offset;
       for (int axis = 0; axis < 3; ++axis) {
-        const Dof& dof = joint.dofs[kTx + axis];
-        offset[axis] = dof_value(model, dof, state);
-        for (const DofTerm& term : dof.terms) {
+        for (const DofTerm& term : joint.dofs[kTx + axis].terms) {
           if (term.kind != DofTerm::Kind::Function) continue;
           const double rate =
               model.functions[term.function].curve.derivative(state.q[term.coordinate]);
@@ -77,11 +90,9 @@ void add_joint_twists(const Model& model, const Joint& joint, const State& state
           out[term.coordinate].linear += t.linear;
         }
       }
-      prefix.translation += prefix.rotation * offset;
     } else {
       const int axis = static_cast<int>(step) - static_cast<int>(JointStep::Rotation1);
-      const Dof& dof = joint.dofs[kR1 + axis];
-      for (const DofTerm& term : dof.terms) {
+      for (const DofTerm& term : joint.dofs[kR1 + axis].terms) {
         if (term.kind != DofTerm::Kind::Function) continue;
         const double rate =
             model.functions[term.function].curve.derivative(state.q[term.coordinate]);
@@ -93,9 +104,6 @@ void add_joint_twists(const Model& model, const Joint& joint, const State& state
         out[term.coordinate].angular += t.angular;
         out[term.coordinate].linear += t.linear;
       }
-      prefix.rotation =
-          prefix.rotation *
-          Eigen::AngleAxisd(dof_value(model, dof, state), joint.axes[axis]).toRotationMatrix();
     }
   }
 }
@@ -107,7 +115,9 @@ void update_velocities(const Model& model, State& state) {
   state.segment_twists.resize(model.segments.size() * n);  // no-op once sized
   Twist* root = &state.segment_twists[state.root_segment * n];
   std::fill(root, root + n, Twist{});
-  for (const KinematicStep& step : state.walk) {
+  for (std::size_t w = 0; w < state.walk.size(); ++w) {
+    const KinematicStep& step = state.walk[w];
+    const JointStepFrames& frames = state.joint_frames[w];
     const Twist* from = &state.segment_twists[step.from_segment * n];
     Twist* to = &state.segment_twists[step.to_segment * n];
     std::copy(from, from + n, to);
@@ -115,9 +125,11 @@ void update_velocities(const Model& model, State& state) {
     if (step.reversed) {
       // to = from * J^-1: the joint's motion, inverted, as seen from the joint's
       // parent frame, which is the segment being placed.
-      add_joint_twists(model, joint, state, state.segment_to_root[step.to_segment], -1.0, to);
+      add_joint_twists(model, joint, frames, state, state.segment_to_root[step.to_segment], -1.0,
+                       to);
     } else {
-      add_joint_twists(model, joint, state, state.segment_to_root[step.from_segment], 1.0, to);
+      add_joint_twists(model, joint, frames, state, state.segment_to_root[step.from_segment], 1.0,
+                       to);
     }
   }
 }
@@ -188,8 +200,11 @@ void update_kinematics(const Model& model, State& state) {
     state.q[i] = model.coordinates[i].clamp(state.q[i]);
   }
   state.segment_to_root[state.root_segment] = RigidTransform{};
-  for (const KinematicStep& step : state.walk) {
-    const RigidTransform parent_to_child = joint_transform(model, model.joints[step.joint], state);
+  state.joint_frames.resize(state.walk.size());  // no-op once sized
+  for (std::size_t w = 0; w < state.walk.size(); ++w) {
+    const KinematicStep& step = state.walk[w];
+    const RigidTransform parent_to_child =
+        joint_transform_by_steps(model, model.joints[step.joint], state, state.joint_frames[w]);
     const RigidTransform& from = state.segment_to_root[step.from_segment];
     state.segment_to_root[step.to_segment] =
         step.reversed ? from * parent_to_child.inverse() : from * parent_to_child;

@@ -69,6 +69,19 @@ void for_each_line(const Model& model, int muscle, const State& state, Visit vis
   }
 }
 
+// The rate of change of a line's length per unit rate of coordinate c, from the
+// twists of its end segments: u . (vb - va) with v = w x p + v0 at each end,
+// written as w . (p x u) + u . v0 so that the two cross products are made once
+// per line, not once per coordinate.
+struct LineEnds {
+  Eigen::Vector3d u, a_cross_u, b_cross_u;
+  LineEnds(const Eigen::Vector3d& direction, const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+      : u(direction), a_cross_u(a.cross(direction)), b_cross_u(b.cross(direction)) {}
+  double lengthening_rate(const Twist& ta, const Twist& tb) const {
+    return tb.angular.dot(b_cross_u) - ta.angular.dot(a_cross_u) + u.dot(tb.linear - ta.linear);
+  }
+};
+
 }  // namespace
 
 double moment_arm(const Model& model, int muscle, int coordinate, const State& state) {
@@ -78,8 +91,8 @@ double moment_arm(const Model& model, int muscle, int coordinate, const State& s
                     const Eigen::Vector3d& b, int sb, double) {
                   if (sa == sb) return;  // a line within one segment keeps its length
                   if (!((state.coordinates_between(sa, sb) >> coordinate) & 1)) return;
-                  rate += u.dot(state.twist(sb, coordinate).velocity_of(b) -
-                                state.twist(sa, coordinate).velocity_of(a));
+                  rate += LineEnds(u, a, b).lengthening_rate(state.twist(sa, coordinate),
+                                                             state.twist(sb, coordinate));
                 });
   return -rate;
 }
@@ -97,9 +110,10 @@ double length_and_moment_arms(const Model& model, int muscle, const State& state
         // Only the joints between the two segments change this line's
         // length; the others move both ends together.
         std::uint64_t coordinates = state.coordinates_between(sa, sb);
+        const LineEnds ends(u, a, b);
         for (int c = 0; c < n && coordinates; ++c, coordinates >>= 1) {
           if (!(coordinates & 1)) continue;
-          out[c] -= u.dot(state.twist(sb, c).velocity_of(b) - state.twist(sa, c).velocity_of(a));
+          out[c] -= ends.lengthening_rate(state.twist(sa, c), state.twist(sb, c));
         }
       });
   return total;

@@ -110,6 +110,23 @@ class Solver {
     return f;
   }
 
+  // fibers(high) where `high` is the fiber length that leaves the tendon just
+  // slack: the tendon's force is its curve at zero strain, and the slope is not
+  // needed (this only tells whether the fibers pull there and how hard).
+  Fibers fibers_at_tendon_slack(double high) const {
+    Fibers f;
+    f.length = std::max(high, width_);
+    f.projected = std::sqrt(std::max(f.length * f.length - width_ * width_, 0.0));
+    f.cos_alpha = f.length > 0 ? f.projected / f.length : 1.0;
+    const double normalized = f.length * inverse_l0_;
+    double slope;
+    f.active = a_ * clamped_curve(p_.active_force_length, normalized, slope, active_hint_);
+    f.passive = clamped_curve(p_.passive_force_length, normalized, slope, passive_hint_);
+    const double tendon = clamped_curve(p_.tendon_force_length, 0.0, slope, tendon_hint_);
+    f.residual = tendon - (f.active + f.passive) * f.cos_alpha;
+    return f;
+  }
+
   MuscleTendonEquilibrium solve() const {
     const double ls = p_.tendon_slack_length;
     if (lmt_ <= ls) {
@@ -126,7 +143,7 @@ class Solver {
     const double high = std::sqrt((lmt_ - ls) * (lmt_ - ls) + width_ * width_);
     if (!p_.tendon_force_length) return result(fibers(high), false, 0);  // a rigid tendon
 
-    const Fibers f_high = fibers(high);
+    const Fibers f_high = fibers_at_tendon_slack(high);
     if (f_high.residual >= 0) return result(f_high, false, 0);  // no fiber force at slack
 
     // The guess: the tendon stretched by the force the fibers would pull with a
@@ -234,11 +251,14 @@ class Solver {
     const double ls = p_.tendon_slack_length;
     e.muscle_tendon_length = lmt_;
     e.fiber_length = f.length;
-    e.normalized_fiber_length = f.length / p_.optimal_fiber_length;
+    e.normalized_fiber_length = f.length * inverse_l0_;
     // From the thickness and the projection, not acos(cos alpha), which loses the
     // angle's digits when it is small (long fibers).
-    // (0 without thickness, as atan2 gives, without its cost.)
-    e.pennation_angle = width_ != 0 ? std::atan2(width_, f.projected) : 0.0;
+    // (0 without thickness, as atan2 gives, without its cost; atan where the
+    // projection is positive, which is half the cost of atan2 and the same angle.)
+    e.pennation_angle = width_ == 0         ? 0.0
+                        : f.projected > 0.0 ? std::atan(width_ / f.projected)
+                                            : std::atan2(width_, f.projected);
     e.slack = slack;
     e.iterations = iterations;
     if (slack) {

@@ -177,6 +177,8 @@ void ScalarFunction::fit() {
   b_ = std::move(k.b);
   c_ = std::move(k.c);
   d_ = std::move(k.d);
+  pieces_.resize(x_.size());
+  for (std::size_t i = 0; i < x_.size(); ++i) pieces_[i] = {x_[i], y_[i], b_[i], c_[i], d_[i]};
 }
 
 // The i with x[i] <= x < x[i+1], for x[0] <= x < x[n-1]; clamped to a valid segment so that a

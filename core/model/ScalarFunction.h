@@ -54,13 +54,24 @@ class ScalarFunction {
   // solver that evaluates one curve at nearby points finds its piece at once.
   // Inline: it is the inner loop of the muscle-tendon equilibrium.
   double value_and_derivative(double x, double& slope, std::size_t& hint) const {
-    const std::size_t last = x_.size() - 1;
-    if (kind_ != FunctionKind::Step && x >= x_[0] && x < x_[last]) {
-      if (!(hint < last && x_[hint] <= x && x < x_[hint + 1])) hint = segment_containing(x);
-      const std::size_t i = hint;
-      const double dx = x - x_[i];
-      slope = b_[i] + dx * (2.0 * c_[i] + 3.0 * dx * d_[i]);
-      return y_[i] + dx * (b_[i] + dx * (c_[i] + dx * d_[i]));
+    const std::size_t last = pieces_.size() - 1;
+    if (kind_ != FunctionKind::Step && x >= pieces_[0].x && x < pieces_[last].x) {
+      std::size_t i = hint < last ? hint : 0;
+      if (x < pieces_[i].x || x >= pieces_[i + 1].x) {
+        // Newton's next iterate is usually in the same piece or a neighbour.
+        if (i + 2 <= last && x >= pieces_[i + 1].x && x < pieces_[i + 2].x) {
+          ++i;
+        } else if (i > 0 && x >= pieces_[i - 1].x && x < pieces_[i].x) {
+          --i;
+        } else {
+          i = segment_containing(x);
+        }
+      }
+      hint = i;
+      const Piece& p = pieces_[i];
+      const double dx = x - p.x;
+      slope = p.b + dx * (2.0 * p.c + 3.0 * dx * p.d);
+      return p.y + dx * (p.b + dx * (p.c + dx * p.d));
     }
     slope = derivative(x);  // steps and beyond the ends
     return value(x);
@@ -95,6 +106,12 @@ class ScalarFunction {
   std::vector<double> b_;
   std::vector<double> c_;
   std::vector<double> d_;
+  // The same knots and coefficients side by side, one piece per knot: the solver's
+  // look-ups read one place in memory instead of five arrays.
+  struct Piece {
+    double x, y, b, c, d;
+  };
+  std::vector<Piece> pieces_;
 };
 
 }  // namespace reconsim

@@ -48,6 +48,14 @@ struct KinematicStep {
   int to_segment = -1;    // placed by this step
 };
 
+// A joint's transform after each of its four steps (translation and the three
+// rotations, in the joint's order): after[k] is the product of steps 0..k. The
+// partial velocities need the frames between the steps, which the pose update
+// has just computed; keeping them saves recomputing every rotation.
+struct JointStepFrames {
+  RigidTransform after[4];
+};
+
 class State {
  public:
   State() = default;
@@ -58,6 +66,7 @@ class State {
   // Caches, valid after update_kinematics().
   std::vector<RigidTransform> segment_to_root;  // one per segment
   std::vector<KinematicStep> walk;              // joint order from the root
+  std::vector<JointStepFrames> joint_frames;    // per step of the walk
   int root_segment = 0;
   // Which coordinates can change the length of a line between two segments: those
   // of the joints on the tree path between them (bit c for coordinate c). Empty
