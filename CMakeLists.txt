@@ -9,6 +9,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(RECONSIM_BUILD_GUI "Build the Qt host and tool plugins" ON)
+option(RECONSIM_BUILD_RENDER "Build the VTK rendering layer (core/geometry, core/render)" ON)
 option(RECONSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(RECONSIM_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(RECONSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -29,6 +30,16 @@ set(RECONSIM_SHARE_DIR ${CMAKE_BINARY_DIR}/share/reconsim)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
+if(RECONSIM_BUILD_RENDER)
+  # Only the VTK modules we use: each one adds link time and start-up time.
+  find_package(VTK 9.1 REQUIRED COMPONENTS
+    CommonCore CommonDataModel CommonTransforms CommonExecutionModel
+    FiltersCore FiltersGeneral FiltersSources FiltersModeling FiltersHybrid FiltersGeometry
+    ImagingCore ImagingGeneral
+    IOGeometry IOXML IOPLY IOImage IOMovie IOOggTheora
+    RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
+    InteractionStyle)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(resources)

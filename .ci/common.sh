@@ -6,6 +6,8 @@ RECONSIM_PACKAGES=(
   cmake g++ make ccache pkg-config
   libeigen3-dev nlohmann-json3-dev libcli11-dev liblua5.4-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libvtk9-dev xvfb xauth
+  qtbase5-dev libqt5svg5-dev libvtk9-qt-dev
 )
 
 reconsim_install_missing_packages() {

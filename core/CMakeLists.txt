@@ -31,3 +31,9 @@ add_library(reconsim_script ${RECONSIM_SCRIPT_SOURCES})
 target_include_directories(reconsim_script PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(reconsim_script PRIVATE ${LUA_INCLUDE_DIR})
 target_link_libraries(reconsim_script PUBLIC reconsim_io reconsim_surgery PRIVATE ${LUA_CXX_LIBRARY})
+
+# The VTK layers (no Qt): bone geometry, and the rendered scene of a model.
+if(RECONSIM_BUILD_RENDER)
+  add_subdirectory(geometry)
+  add_subdirectory(render)
+endif()

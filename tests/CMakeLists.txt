@@ -24,6 +24,12 @@ reconsim_add_test_suite(engine reconsim_io)
 reconsim_add_test_suite(script reconsim_script)
 reconsim_add_test_suite(surgery reconsim_surgery reconsim_io)
 
+# The VTK layers: each folder's suites are defined in its own CMakeLists.txt.
+if(RECONSIM_BUILD_RENDER)
+  add_subdirectory(geometry)
+  add_subdirectory(render)
+endif()
+
 # The command-line program, run as a user runs it.
 if(TARGET reconsim)
   file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

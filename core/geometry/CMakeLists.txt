@@ -1,0 +1,1 @@
+# reconsim_geometry: bone-surface algorithms (filled in by the geometry work).

@@ -1,0 +1,1 @@
+# reconsim_render (filled in by the rendering work).
