@@ -349,7 +349,10 @@ int muscle_newindex_metamethod(lua_State* L) {
 }
 
 int muscle_tostring(lua_State* L) {
-  lua_pushfstring(L, "reconsim.Muscle(%s)", check_muscle(L, 1).name.c_str());
+  const MuscleHandle& h = check_muscle(L, 1);
+  // Printing a handle never fails, even once its muscle is gone.
+  const bool removed = h.model->model().find_muscle(h.name) < 0;
+  lua_pushfstring(L, "reconsim.Muscle(%s%s)", h.name.c_str(), removed ? ", removed" : "");
   return 1;
 }
 
@@ -402,6 +405,8 @@ const luaL_Reg kModelMethods[] = {
     {"delete_function_point", protect<model_delete_function_point>},
     {"set_joint_constant", protect<model_set_joint_constant>},
     {"set_joint_axis", protect<model_set_joint_axis>},
+    {"set_coordinate", protect<model_set_coordinate>},
+    {"remove_muscle", protect<model_remove_muscle>},
     {"undo", protect<model_undo>},
     {"redo", protect<model_redo>},
     {"procedure", protect<model_procedure>},

@@ -38,8 +38,28 @@ struct ScriptModel {
     return state;
   }
   void changed() { evaluated = false; }
+  // Each edit, its undo and its redo; the pose follows a coordinate whose value
+  // the edit set (or restored), as the model does.
   void apply(const Operation& op) {
-    session.apply(op);
+    edit([&] { session.apply(op); });
+  }
+  void undo() {
+    edit([&] { session.undo(); });
+  }
+  void redo() {
+    edit([&] { session.redo(); });
+  }
+
+ private:
+  template <class Edit>
+  void edit(Edit&& change) {
+    std::vector<double> defaults;
+    for (const Coordinate& c : model().coordinates) defaults.push_back(c.default_value);
+    change();
+    const auto& coordinates = model().coordinates;
+    for (std::size_t i = 0; i < coordinates.size() && i < state.q.size(); ++i) {
+      if (coordinates[i].default_value != defaults[i]) state.q[i] = coordinates[i].default_value;
+    }
     changed();
   }
 };
@@ -159,6 +179,8 @@ int model_add_function_point(lua_State* L);
 int model_delete_function_point(lua_State* L);
 int model_set_joint_constant(lua_State* L);
 int model_set_joint_axis(lua_State* L);
+int model_set_coordinate(lua_State* L);
+int model_remove_muscle(lua_State* L);
 int model_undo(lua_State* L);
 int model_redo(lua_State* L);
 int model_procedure(lua_State* L);

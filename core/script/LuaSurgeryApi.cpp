@@ -1,5 +1,7 @@
 // The surgical edits of a Lua model: each one an operation of its SurgerySession,
 // so it can be undone and appears in the procedure.
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -173,18 +175,32 @@ int model_set_joint_axis(lua_State* L) {
       L, SetJointAxis{luaL_checkstring(L, 2), dof - kR1, vector3(L, 4, "the axis")});
 }
 
+int model_set_coordinate(lua_State* L) {
+  ScriptModel& m = *check_model(L, 1);
+  const std::string name = luaL_checkstring(L, 2);
+  const double value = luaL_checknumber(L, 3);
+  const Coordinate& c = m.model().coordinates[coordinate_index(m.model(), name)];
+  double si = from_user(c, value);
+  // A range limit typed in degrees may convert a rounding away from the stored
+  // limit; as m:set does, that still counts as the limit.
+  if (c.clamped && std::abs(si - c.range_min) <= 1e-12) si = std::max(si, c.range_min);
+  if (c.clamped && std::abs(si - c.range_max) <= 1e-12) si = std::min(si, c.range_max);
+  return apply_and_return(L, SetCoordinate{name, si});
+}
+int model_remove_muscle(lua_State* L) {
+  return apply_and_return(L, RemoveMuscle{luaL_checkstring(L, 2)});
+}
+
 int model_undo(lua_State* L) {
   ScriptModel& m = *check_model(L, 1);
   if (!m.session.can_undo()) throw std::runtime_error("nothing to undo");
-  m.session.undo();
-  m.changed();
+  m.undo();
   return 0;
 }
 int model_redo(lua_State* L) {
   ScriptModel& m = *check_model(L, 1);
   if (!m.session.can_redo()) throw std::runtime_error("nothing to redo");
-  m.session.redo();
-  m.changed();
+  m.redo();
   return 0;
 }
 int model_procedure(lua_State* L) {

@@ -347,6 +347,18 @@ void validate(const Model& model, const Model& original, const Operation& op) {
             const double norm = o.direction.norm();
             if (!(norm > 0.0) || !std::isfinite(norm)) fail("an axis must not be zero");
           },
+          [&](const SetCoordinate& o) {
+            const Coordinate& c = model.coordinates[coordinate_index(model, o.coordinate)];
+            if (!std::isfinite(o.value)) fail("coordinate " + o.coordinate + ": not a finite value");
+            if (c.clamped && (o.value < c.range_min || o.value > c.range_max)) {
+              const bool degrees = c.kind == CoordinateKind::Rotational;
+              auto shown = [&](double v) { return degrees ? lua_degrees(v) : lua_number(v); };
+              fail("coordinate " + o.coordinate + " = " + shown(o.value) + " is outside its range [" +
+                   shown(c.range_min) + ", " + shown(c.range_max) + "]" +
+                   (degrees ? " degrees" : " m"));
+            }
+          },
+          [&](const RemoveMuscle& o) { muscle_index(model, o.muscle); },
       },
       op);
 }
@@ -372,6 +384,10 @@ ModelPart part_changed_by(const Model& model, const Operation& op) {
           [&](const SetJointAxis& o) {
             return ModelPart{ModelPart::Kind::Joint, model.find_joint(o.joint)};
           },
+          [&](const SetCoordinate& o) {
+            return ModelPart{ModelPart::Kind::Coordinate, model.find_coordinate(o.coordinate)};
+          },
+          [&](const RemoveMuscle&) { return ModelPart{ModelPart::Kind::MuscleList, -1}; },
           [&](const auto& o) {
             return ModelPart{ModelPart::Kind::Muscle, model.find_muscle(o.muscle)};
           },
@@ -477,6 +493,13 @@ void apply_operation(Model& model, const Model& original, const Operation& op) {
           [&](const SetJointAxis& o) {
             model.joints[model.find_joint(o.joint)].axes[o.axis] = o.direction.normalized();
           },
+          [&](const SetCoordinate& o) {
+            model.coordinates[model.find_coordinate(o.coordinate)].default_value = o.value;
+          },
+          [&](const RemoveMuscle& o) {
+            model.muscles.erase(model.muscles.begin() + model.find_muscle(o.muscle));
+            model.rebuild_groups();  // groups hold muscle indices
+          },
       },
       op);
 }
@@ -581,6 +604,13 @@ std::string to_lua(const Model& model, const Operation& op) {
             return "m:set_joint_axis(" + quoted(o.joint) + ", " + quoted(dof_name(kR1 + o.axis)) +
                    ", " + lua_vector(o.direction) + ")";
           },
+          [&](const SetCoordinate& o) {
+            const int c = model.find_coordinate(o.coordinate);
+            const bool degrees = c >= 0 && is_rotational(model, c);
+            return "m:set_coordinate(" + quoted(o.coordinate) + ", " +
+                   (degrees ? lua_degrees(o.value) : lua_number(o.value)) + ")";
+          },
+          [&](const RemoveMuscle& o) { return "m:remove_muscle(" + quoted(o.muscle) + ")"; },
       },
       op);
 }

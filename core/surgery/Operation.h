@@ -166,11 +166,30 @@ struct SetJointAxis {
   Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();
 };
 
+// Set a generalized coordinate: the value the model is posed at (its default
+// value, which the joint file keeps), so that a pose belongs to the procedure and
+// undoes with it. Finite, and inside the range when the coordinate is clamped.
+// Lua: m:set_coordinate("knee_angle", -30)   (degrees if rotational)
+// (m:set{...} only moves the current pose, as dragging a slider does, and is not
+// recorded.)
+struct SetCoordinate {
+  std::string coordinate;
+  double value = 0.0;
+};
+
+// Take a muscle out of the model altogether (undo puts it back where it was).
+// Handles to it from Lua then report that it no longer exists.
+// Lua: m:remove_muscle("GRA")
+struct RemoveMuscle {
+  std::string muscle;
+};
+
 using Operation =
     std::variant<SetMuscleParameter, ChangeTendonLength, ChangeFiberLength, Tenotomy,
                  AddPathPoint, MovePathPoint, DeletePathPoint, SetPointSegment, SetPointRange,
                  ClearPointRange, TendonTransfer, RestoreMuscle, MoveFunctionPoint,
-                 AddFunctionPoint, DeleteFunctionPoint, SetJointConstant, SetJointAxis>;
+                 AddFunctionPoint, DeleteFunctionPoint, SetJointConstant, SetJointAxis,
+                 SetCoordinate, RemoveMuscle>;
 
 // Throws std::invalid_argument with a message for the user when `op` cannot be
 // applied to `model` (`original` is needed by RestoreMuscle).
@@ -179,10 +198,11 @@ void validate(const Model& model, const Model& original, const Operation& op);
 // Validates, then applies. On an error the model is unchanged.
 void apply_operation(Model& model, const Model& original, const Operation& op);
 
-// What an operation replaces: the whole muscle, joint or kinematic function it
-// edits (by index; operations never add or remove muscles, joints or functions).
+// What an operation replaces: the whole muscle, joint, kinematic function or
+// coordinate it edits (by index), or the whole list of muscles when it removes one
+// (operations never add or remove joints, functions or coordinates).
 struct ModelPart {
-  enum class Kind { Muscle, Joint, Function };
+  enum class Kind { Muscle, Joint, Function, Coordinate, MuscleList };
   Kind kind = Kind::Muscle;
   int index = -1;
 };

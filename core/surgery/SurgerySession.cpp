@@ -16,6 +16,8 @@ void SurgerySession::apply(const Operation& op) {
     case ModelPart::Kind::Muscle: done.before = current_.muscles[part.index]; break;
     case ModelPart::Kind::Joint: done.before = current_.joints[part.index]; break;
     case ModelPart::Kind::Function: done.before = current_.functions[part.index]; break;
+    case ModelPart::Kind::Coordinate: done.before = current_.coordinates[part.index]; break;
+    case ModelPart::Kind::MuscleList: done.before = current_.muscles; break;
   }
   apply_operation(current_, original_, op);
   done_.push_back(std::move(done));
@@ -32,6 +34,13 @@ void SurgerySession::restore(const Done& done) {
       break;
     case ModelPart::Kind::Function:
       current_.functions[done.part.index] = std::get<KinematicFunction>(done.before);
+      break;
+    case ModelPart::Kind::Coordinate:
+      current_.coordinates[done.part.index] = std::get<Coordinate>(done.before);
+      break;
+    case ModelPart::Kind::MuscleList:
+      current_.muscles = std::get<std::vector<Muscle>>(done.before);
+      current_.rebuild_groups();
       break;
   }
 }

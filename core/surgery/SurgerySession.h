@@ -41,7 +41,8 @@ class SurgerySession {
   struct Done {
     Operation op;
     ModelPart part;
-    std::variant<Muscle, Joint, KinematicFunction> before;  // what the edit replaced
+    // What the edit replaced.
+    std::variant<Muscle, Joint, KinematicFunction, Coordinate, std::vector<Muscle>> before;
   };
 
   void restore(const Done& done);

@@ -28,6 +28,31 @@ assert(m:moment("ankle_angle", {"TIBPOST"}) ~= pf_before)
 m:restore_muscle("TIBPOST")
 assert(m:moment("ankle_angle", {"TIBPOST"}) == pf_before)
 
+-- Setting a coordinate is an edit: the pose changes, undo brings it back, and the
+-- procedure records it (m:set only moves the pose and is not recorded).
+m:set("knee_angle", -10)
+local edits_before = m:procedure()
+m:set_coordinate("knee_angle", -45)
+assert(m:get("knee_angle") == -45)
+assert(m:procedure():find('m:set_coordinate("knee_angle", -45)', 1, true))
+m:undo()
+assert(m:get("knee_angle") == 0, "undo returns to the model's own value of the coordinate")
+assert(m:procedure() == edits_before)
+m:redo()
+assert(m:get("knee_angle") == -45)
+m:set("knee_angle", 0)
+assert(m:procedure():find('m:set_coordinate("knee_angle", -45)', 1, true), "m:set is not an edit")
+
+-- Removing a muscle takes it out of the model and its group's moment.
+local bend = m:moment("knee_angle", "knee_bend")
+m:remove_muscle("BIFEMSH")
+local names = table.concat(m:muscles(), " ")
+assert(not names:find("BIFEMSH"), names)
+assert(m:moment("knee_angle", "knee_bend") ~= bend)
+m:undo()
+assert(m:moment("knee_angle", "knee_bend") == bend)
+m:redo()
+
 -- The procedure replays the edits on the original model.
 local text = m:procedure()
 assert(text:find('m:lengthen_tendon("SOL", 0.01)', 1, true), text)

@@ -37,5 +37,31 @@ fails("SOL", m.shorten_tendon, m, "SOL", 1.0)        -- the slack length would b
 fails("nothing to undo", m.undo, m)
 fails("nothing to redo", m.redo, m)
 
+fails("outside its range [-90, 0] degrees", m.set_coordinate, m, "knee_angle", 30)
+fails("unknown coordinate 'kneeangle'", m.set_coordinate, m, "kneeangle", 1)
+fails("number expected", m.set_coordinate, m, "knee_angle", "abc")
+fails("unknown muscle 'NOPE'", m.remove_muscle, m, "NOPE")
+fails("string expected", m.remove_muscle, m, {})
+
 -- Nothing above changed the model.
 assert(m:procedure() == before, "a failed call changed the model")
+
+-- Use after removal: a handle to a removed muscle says so, for every field and
+-- method, and works again once undo puts the muscle back.
+local gra = m:muscle("GRA")
+local force = gra:force()
+m:remove_muscle("GRA")
+fails("GRA is no longer in the model", function() return gra.max_force end)
+fails("GRA is no longer in the model", function() gra.max_force = 100 end)
+fails("GRA is no longer in the model", function() return gra:force() end)
+fails("GRA is no longer in the model", function() return gra:moment_arm("knee_angle") end)
+fails("GRA is no longer in the model", function() return gra:length() end)
+assert(tostring(gra) == "reconsim.Muscle(GRA, removed)", tostring(gra))
+fails("unknown muscle 'GRA'", m.muscle, m, "GRA")
+fails("unknown muscle 'GRA'", m.lengthen_tendon, m, "GRA", 0.01)
+fails("unknown muscle 'GRA'", m.moment, m, "knee_angle", {"GRA"})
+for _, name in ipairs(m:muscles()) do assert(name ~= "GRA", "GRA still listed") end
+m:undo()
+assert(gra:force() == force, "the restored muscle differs")
+assert(tostring(gra) == "reconsim.Muscle(GRA)", tostring(gra))
+assert(m:procedure() == before, "undo did not restore the model")

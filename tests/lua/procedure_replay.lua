@@ -17,6 +17,9 @@ local edits = {
   function(m, mu) m:move_point(mu, 1, {0.01 * math.random(), -0.1, 0.02}) end,
   function(m, mu) m:set_joint_constant("knee", "tz", 1, 0.001 * math.random()) end,
   function(m, mu) m:restore_muscle(mu) end,
+  function(m, mu) m:set_coordinate("knee_angle", -90 * math.random()) end,
+  function(m, mu) m:set_coordinate("hip_flexion", math.random(-30, 90)) end,
+  function(m, mu) if math.random() < 0.3 then m:remove_muscle(mu) else error("skip") end end,
 }
 
 local function replay(text)

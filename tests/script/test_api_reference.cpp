@@ -1,9 +1,12 @@
-// docs/lua-api.md documents every function scripts can call, and nothing else.
+// docs/lua-api.md documents every function scripts can call, and nothing else;
+// the Lua tests in tests/lua/ call every one of them.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <set>
+#include <sstream>
 
 #include "common/TestPaths.h"
 #include "script/LuaApi.h"
@@ -34,6 +37,34 @@ TEST(LuaApiReference, EveryExportedNameIsDocumentedAndEveryDocumentedNameExists)
   }
   for (const std::string& name : documented) {
     EXPECT_TRUE(exported.count(name)) << name << " is documented but does not exist";
+  }
+}
+
+std::string lua_tests_text() {
+  std::string all;
+  for (const auto& entry : std::filesystem::directory_iterator(test::source_dir() + "/tests/lua")) {
+    if (entry.path().extension() != ".lua") continue;
+    std::ifstream in(entry.path());
+    std::ostringstream text;
+    text << in.rdbuf();
+    all += text.str();
+  }
+  return all;
+}
+
+TEST(LuaApiReference, TheLuaTestsUseEveryExportedName) {
+  const std::string tests = lua_tests_text();
+  ASSERT_FALSE(tests.empty());
+  for (const std::string& name : lua_api_names()) {
+    // "reconsim.load" as rs.load or reconsim.load; "Model:set" and "Muscle.max_force"
+    // as :set or .max_force on any object.
+    const std::size_t split = name.find_first_of(".:");
+    const std::string owner = name.substr(0, split);
+    const std::string member = name.substr(split + 1);
+    const std::string pattern = owner == "reconsim" ? "\\b(rs|reconsim)\\." + member + "\\b"
+                                                    : "[.:]" + member + "\\b";
+    EXPECT_TRUE(std::regex_search(tests, std::regex(pattern)))
+        << name << " is not used by any test in tests/lua/";
   }
 }
 

@@ -319,6 +319,10 @@ TEST_F(Operations, BadArgumentsAreRejectedAndLeaveTheModelUnchanged) {
       {"zero axis", SetJointAxis{"ankle", 0, Eigen::Vector3d::Zero()}},
       {"axis index", SetJointAxis{"ankle", 3, Eigen::Vector3d::UnitX()}},
       {"axis not finite", SetJointAxis{"ankle", 0, Eigen::Vector3d(nan, 0, 1)}},
+      {"unknown coordinate", SetCoordinate{"elbow_flexion", 0}},
+      {"coordinate beyond its range", SetCoordinate{"knee_angle", degrees_to_radians(20)}},
+      {"coordinate nan", SetCoordinate{"knee_angle", nan}},
+      {"remove unknown muscle", RemoveMuscle{"NOPE"}},
   };
   for (const BadCase& c : cases) {
     try {
@@ -332,6 +336,47 @@ TEST_F(Operations, BadArgumentsAreRejectedAndLeaveTheModelUnchanged) {
     EXPECT_TRUE(model_differences(model(), shipped_model()).empty()) << c.what;
     EXPECT_FALSE(session.can_undo()) << c.what;
   }
+}
+
+TEST_F(Operations, SettingACoordinatePosesTheModelAndUndoes) {
+  const int knee = model().find_coordinate("knee_angle");
+  const double before = model().coordinates[knee].default_value;
+  session.apply(SetCoordinate{"knee_angle", degrees_to_radians(-30)});
+  EXPECT_EQ(model().coordinates[knee].default_value, degrees_to_radians(-30));
+  EXPECT_EQ(last_line(), "m:set_coordinate(\"knee_angle\", -30)");
+  // A State made from the model starts in that pose.
+  EXPECT_EQ(State(model()).q[knee], degrees_to_radians(-30));
+  session.undo();
+  EXPECT_EQ(model().coordinates[knee].default_value, before);
+  EXPECT_TRUE(model_differences(model(), shipped_model()).empty());
+}
+
+TEST_F(Operations, RemovingAMuscleTakesItOutOfItsGroupsAndUndoPutsItBack) {
+  const int count = static_cast<int>(model().muscles.size());
+  const auto in_group = [&](const char* group, const char* name) {
+    const int g = model().find_group(group);
+    if (g < 0) return false;
+    for (int m : model().groups[g].muscles) {
+      if (model().muscles[m].name == name) return true;
+    }
+    return false;
+  };
+  ASSERT_TRUE(in_group("knee_bend", "GRA"));
+  session.apply(RemoveMuscle{"GRA"});
+  EXPECT_EQ(static_cast<int>(model().muscles.size()), count - 1);
+  EXPECT_LT(model().find_muscle("GRA"), 0);
+  EXPECT_FALSE(in_group("knee_bend", "GRA"));
+  EXPECT_TRUE(in_group("knee_bend", "SEMITEN"));  // indices after it still right
+  EXPECT_EQ(last_line(), "m:remove_muscle(\"GRA\")");
+  // The rest of the model evaluates as before.
+  State state(model());
+  evaluate_pose(model(), state);
+  EXPECT_EQ(state.muscles.size(), model().muscles.size());
+  EXPECT_THROW(session.apply(MovePathPoint{"GRA", 0, Eigen::Vector3d::Zero()}),
+               std::invalid_argument);
+  session.undo();
+  EXPECT_TRUE(model_differences(model(), shipped_model()).empty());
+  EXPECT_TRUE(in_group("knee_bend", "GRA"));
 }
 
 TEST_F(Operations, RejectedMessagesNameTheProblem) {

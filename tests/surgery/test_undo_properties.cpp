@@ -24,7 +24,7 @@ class RandomOperations {
   Operation next(const Model& model) {
     const Muscle& muscle = pick(model.muscles);
     const int n = static_cast<int>(muscle.points.size());
-    switch (integer(0, 16)) {
+    switch (integer(0, 18)) {
       case 0: {
         const auto p = static_cast<MuscleParameter>(integer(0, kMuscleParameterCount - 1));
         double v = 0;
@@ -105,6 +105,16 @@ class RandomOperations {
                                                  : real(-0.1, 0.1);
         return SetJointConstant{j.name, dof, 0, v};  // rejected when term 0 is a function
       }
+      case 16: {
+        const Coordinate& c = pick(model.coordinates);
+        // A little beyond the range too: a clamped coordinate rejects that.
+        const double margin = 0.1 * (c.range_max - c.range_min);
+        return SetCoordinate{c.name, real(c.range_min - margin, c.range_max + margin)};
+      }
+      case 17:
+        // Rarely, so that sequences keep muscles to edit.
+        if (integer(0, 3) == 0) return RemoveMuscle{muscle.name};
+        return SetCoordinate{pick(model.coordinates).name, 0.0};
       default:
         return SetJointAxis{pick(model.joints).name, integer(0, 2), point()};
     }
