@@ -2,6 +2,9 @@
 #include <iostream>
 
 #include "cli/Commands.h"
+#ifdef RECONSIM_HAVE_RENDER
+#include "cli/LuaRenderFunctions.h"
+#endif
 
 int main(int argc, char** argv) {
   CLI::App app{"ReconSim: design musculoskeletal surgery on SIMM models", "reconsim"};
@@ -13,6 +16,11 @@ int main(int argc, char** argv) {
   reconsim::add_eval_command(app, status);
   reconsim::add_sweep_command(app, status);
   reconsim::add_run_command(app, status);
+#ifdef RECONSIM_HAVE_RENDER
+  reconsim::add_render_command(app, status);
+  reconsim::add_animate_command(app, status);
+  reconsim::add_render_lua_functions();
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

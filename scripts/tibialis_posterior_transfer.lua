@@ -31,6 +31,9 @@
 --   tibpost_pre_tibpost.csv, tibpost_post_tibpost.csv     (TIBPOST's own moment)
 --   tibialis_posterior_transfer.json  (moments at ankle 0, -20 and 10 pre and post,
 --       the new TIBPOST path, the procedure text)
+--   tibpost_pre.png, tibpost_post.png  (medial view of the leg, TIBPOST highlighted:
+--       behind the medial malleolus before, in front of the ankle after; drawn only
+--       by the reconsim program built with the render layer)
 local rs = require("reconsim")
 local out = arg[1] or "out"
 
@@ -76,7 +79,16 @@ local function curves(tag)
   return at
 end
 
+-- A picture of the foot and ankle from the medial side, the tendon highlighted.
+local function picture(tag)
+  if not rs.render then return end  -- a build without the render layer
+  neutral()
+  rs.render{model = m, file = out .. "/tibpost_" .. tag .. ".png", view = "medial",
+            width = 1200, height = 900, highlight = {"TIBPOST"}}
+end
+
 local summary = {pre = curves("pre")}
+picture("pre")
 for _, mu in ipairs({"SOL", "MEDGAS", "LATGAS"}) do m:lengthen_tendon(mu, 0.01) end
 neutral()
 local length_pre = m:muscle("TIBPOST"):length()
@@ -91,6 +103,7 @@ local shortening = length_pre - m:muscle("TIBPOST"):length()
 if shortening > 0 then m:shorten_tendon("TIBPOST", shortening) end
 summary.tibpost_tendon_shortening_m = shortening
 summary.post = curves("post")
+picture("post")
 summary.tibpost_path = {
   {segment = "tibia", point = {-0.0094, -0.1348, 0.0019}},
   {segment = "tibia", point = {0.0300, -0.3950, -0.0050}},

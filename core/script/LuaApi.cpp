@@ -8,6 +8,7 @@
 #include "io/ModelWriter.h"
 #include "model/Sweep.h"
 #include "script/LuaBinding.h"
+#include "script/LuaExtensions.h"
 #include "script/ScriptRunner.h"
 
 namespace reconsim {
@@ -16,9 +17,15 @@ namespace {
 
 // ---- reconsim.* -------------------------------------------------------------
 
+// The folder of the model's joint file: where its bone files are looked for.
+std::string joint_file_folder(const LoadedModel& loaded) {
+  return std::filesystem::path(loaded.joint_file).parent_path().string();
+}
+
 int load_default(lua_State* L) {
   const std::string path = ScriptSandbox::of(L).options().default_model;
-  push_model(L, load_model(path).model);
+  LoadedModel loaded = load_model(path);
+  push_model(L, std::move(loaded.model), joint_file_folder(loaded));
   return 1;
 }
 
@@ -26,7 +33,8 @@ int load(lua_State* L) {
   const ScriptSandbox& sandbox = ScriptSandbox::of(L);
   const std::string joints = sandbox.readable(luaL_checkstring(L, 1));
   const std::string muscles = lua_isnoneornil(L, 2) ? "" : sandbox.readable(luaL_checkstring(L, 2));
-  push_model(L, load_model(joints, muscles).model);
+  LoadedModel loaded = load_model(joints, muscles);
+  push_model(L, std::move(loaded.model), joint_file_folder(loaded));
   return 1;
 }
 
@@ -448,6 +456,10 @@ void open_reconsim_api(lua_State* L) {
 
   lua_createtable(L, 0, static_cast<int>(std::size(kModuleFunctions)));
   luaL_setfuncs(L, kModuleFunctions, 0);
+  for (const LuaModuleFunction& f : lua_module_extensions()) {
+    lua_pushcfunction(L, f.function);
+    lua_setfield(L, -2, f.name.c_str());
+  }
   lua_pushstring(L, kLuaApiVersion);
   lua_setfield(L, -2, "api_version");
 }

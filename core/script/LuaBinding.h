@@ -27,8 +27,10 @@ struct ScriptModel {
   SurgerySession session;
   State state;
   bool evaluated = false;
+  std::string folder;  // of the joint file it was loaded from: bone files are found there
 
-  explicit ScriptModel(Model m) : session(std::move(m)), state(session.model()) {}
+  ScriptModel(Model m, std::string source_folder)
+      : session(std::move(m)), state(session.model()), folder(std::move(source_folder)) {}
   const Model& model() const { return session.model(); }
   State& evaluated_state() {
     if (!evaluated) {
@@ -122,9 +124,9 @@ inline double from_user(const Coordinate& c, double value) {
   return c.kind == CoordinateKind::Rotational ? degrees_to_radians(value) : value;
 }
 
-inline void push_model(lua_State* L, Model model) {
+inline void push_model(lua_State* L, Model model, std::string folder) {
   auto* handle = static_cast<ModelHandle*>(lua_newuserdatauv(L, sizeof(ModelHandle), 0));
-  new (handle) ModelHandle(std::make_shared<ScriptModel>(std::move(model)));
+  new (handle) ModelHandle(std::make_shared<ScriptModel>(std::move(model), std::move(folder)));
   luaL_setmetatable(L, kModelType);
 }
 

@@ -21,6 +21,9 @@ std::set<std::string> documented_names() {
   const std::regex heading(R"(^### `((reconsim|Model|Muscle)[.:][A-Za-z_]+))");
   std::set<std::string> names;
   for (std::string line; std::getline(in, line);) {
+    // What the reconsim program adds to the module (rs.render, ...) is documented
+    // after this heading; tests/lua/render_images.lua checks it, through the program.
+    if (line.rfind("## Pictures", 0) == 0) break;
     std::smatch match;
     if (std::regex_search(line, match, heading)) names.insert(match[1]);
   }

@@ -1,0 +1,194 @@
+// `reconsim render` and `reconsim animate`: pictures of a model without a display
+// (the render layer starts a private Xvfb when DISPLAY is unset).
+#include <filesystem>
+#include <iostream>
+
+#include "cli/Commands.h"
+#include "cli/ModelArguments.h"
+#include "cli/ResourcePaths.h"
+#include "io/ModelReader.h"
+#include "render/Render.h"
+
+namespace reconsim {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The options both commands share: the model, the pose and how to draw it.
+struct PictureArguments {
+  std::string model_path;
+  std::string muscle_file;
+  std::string pose;
+  std::string view = "fitted";
+  std::string size = "800x600";
+  std::string color_by = "group";
+  std::string highlight;
+  bool wireframe = false;
+  bool no_points = false;
+  bool no_floor = false;
+  bool frames = false;
+  bool joint_axes = false;
+  std::vector<std::string> geometry_path;
+  std::string out;
+};
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& n : names) text += (text.empty() ? "" : ", ") + n;
+  return text;
+}
+
+void add_picture_options(CLI::App* command, PictureArguments& a) {
+  command->add_option("MODEL", a.model_path, "a .jnt file or a model folder (default: shipped)");
+  command->add_option("--muscle-file", a.muscle_file,
+                      "the muscle file, if not beside the joint file");
+  command->add_option("--pose", a.pose,
+                      "coordinate values, e.g. knee_angle=-30,ankle_angle=10 (degrees for "
+                      "rotational coordinates, metres for translational; others at defaults)");
+  command->add_option("--view", a.view, "camera: " + joined(render::view_names()));
+  command->add_option("--size", a.size, "image size WIDTHxHEIGHT in pixels (default 800x600)");
+  command->add_option("--color-by", a.color_by,
+                      "muscle colors: " + joined(render::color_mode_names()));
+  command->add_option("--highlight", a.highlight,
+                      "muscles to highlight, e.g. TIBPOST,SOL (NAME:k for a muscle's k-th point)");
+  command->add_flag("--wireframe", a.wireframe, "bones as wireframes");
+  command->add_flag("--no-points", a.no_points, "hide the path points");
+  command->add_flag("--no-floor", a.no_floor, "hide the floor grid");
+  command->add_flag("--segment-frames", a.frames, "show each segment's frame");
+  command->add_flag("--joint-axes", a.joint_axes, "show the joints' rotation axes");
+  command->add_option("--geometry-path", a.geometry_path,
+                      "folders searched for bone files first (e.g. an OpenSim Geometry folder); "
+                      "repeatable")
+      ->take_all();
+}
+
+render::RenderOptions render_options(const PictureArguments& a) {
+  render::RenderOptions options;
+  options.view = a.view;
+  const auto x = a.size.find('x');
+  std::size_t used_w = 0, used_h = 0;
+  try {
+    if (x == std::string::npos) throw std::invalid_argument("no x");
+    options.width = std::stoi(a.size.substr(0, x), &used_w);
+    options.height = std::stoi(a.size.substr(x + 1), &used_h);
+  } catch (const std::exception&) {
+    used_w = 0;
+  }
+  if (x == std::string::npos || used_w != x || used_h != a.size.size() - x - 1) {
+    throw std::invalid_argument("--size '" + a.size + "' is not WIDTHxHEIGHT, e.g. 1600x1200");
+  }
+  options.color_by = a.color_by;
+  for (std::size_t begin = 0; begin < a.highlight.size();) {
+    std::size_t end = a.highlight.find(',', begin);
+    if (end == std::string::npos) end = a.highlight.size();
+    if (end > begin) options.highlight.push_back(a.highlight.substr(begin, end - begin));
+    begin = end + 1;
+  }
+  options.wireframe = a.wireframe;
+  options.show_points = !a.no_points;
+  options.show_floor = !a.no_floor;
+  options.show_frames = a.frames;
+  options.show_joint_axes = a.joint_axes;
+  options.geometry_path = a.geometry_path;
+  return options;
+}
+
+struct PosedModel {
+  LoadedModel loaded;
+  State state;
+  std::string folder;
+};
+
+PosedModel load_posed(const PictureArguments& a) {
+  PosedModel posed;
+  posed.loaded = load_model(a.model_path.empty() ? default_model_path() : a.model_path,
+                            a.muscle_file);
+  for (const std::string& warning : posed.loaded.warnings) std::cerr << warning << "\n";
+  posed.state = State(posed.loaded.model);
+  apply_pose(posed.loaded.model, a.pose, posed.state);
+  posed.folder = fs::path(posed.loaded.joint_file).parent_path().string();
+  return posed;
+}
+
+void report(const render::RenderResult& result) {
+  for (const std::string& warning : result.warnings) std::cerr << warning << "\n";
+  if (result.files.size() == 1) {
+    std::cout << "wrote " << result.files.front() << "\n";
+  } else if (!result.files.empty()) {
+    std::cout << "wrote " << result.files.size() << " files: " << result.files.front() << " ... "
+              << result.files.back() << "\n";
+  }
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app, int& status) {
+  auto* command = app.add_subcommand(
+      "render", "Draw the model at a pose into a PNG (no display needed)");
+  auto a = std::make_shared<PictureArguments>();
+  add_picture_options(command, *a);
+  command->add_option("--out", a->out, "the PNG file to write")->required();
+  command->callback([a, &status] {
+    try {
+      const render::RenderOptions options = render_options(*a);
+      PosedModel posed = load_posed(*a);
+      render::validate_options(options, &posed.loaded.model);
+      report(render::render_image(posed.loaded.model, posed.state, posed.folder, options, a->out));
+      status = 0;
+    } catch (const std::exception& error) {
+      print_error(error);
+      status = 1;
+    }
+  });
+}
+
+void add_animate_command(CLI::App& app, int& status) {
+  auto* command = app.add_subcommand(
+      "animate",
+      "Draw a sweep of one coordinate as numbered PNG frames or an Ogg Theora movie");
+  auto a = std::make_shared<PictureArguments>();
+  auto coordinate = std::make_shared<std::string>();
+  auto from = std::make_shared<double>(0.0);
+  auto to = std::make_shared<double>(0.0);
+  auto frames = std::make_shared<int>(30);
+  auto format = std::make_shared<std::string>();
+  auto fps = std::make_shared<int>(25);
+  add_picture_options(command, *a);
+  command->add_option("--coord", *coordinate, "the coordinate to sweep, e.g. knee_angle")
+      ->required();
+  command->add_option("--from", *from, "first value (degrees or metres)")->required();
+  command->add_option("--to", *to, "last value (degrees or metres)")->required();
+  command->add_option("--frames", *frames, "number of frames (at least 2; default 30)");
+  command->add_option("--format", *format,
+                      "png (numbered frames in the --out folder) or ogv (a movie); default: "
+                      "ogv when --out ends in .ogv, else png");
+  command->add_option("--fps", *fps, "frames per second of a movie (default 25)");
+  command->add_option("--out", a->out, "a folder for PNG frames, or the .ogv file")->required();
+  command->callback([=, &status] {
+    try {
+      const render::RenderOptions options = render_options(*a);
+      PosedModel posed = load_posed(*a);
+      render::validate_options(options, &posed.loaded.model);
+      const int c = require_coordinate(posed.loaded.model, *coordinate);
+      const Coordinate& coord = posed.loaded.model.coordinates[c];
+      render::AnimationOptions animation;
+      animation.coordinate = *coordinate;
+      animation.from = coordinate_from_user(coord, *from);
+      animation.to = coordinate_from_user(coord, *to);
+      animation.frames = *frames;
+      animation.frames_per_second = *fps;
+      animation.format = !format->empty() ? *format
+                         : fs::path(a->out).extension() == ".ogv" ? "ogv"
+                                                                   : "png";
+      report(render::render_animation(posed.loaded.model, posed.state, posed.folder, options,
+                                      animation, a->out));
+      status = 0;
+    } catch (const std::exception& error) {
+      print_error(error);
+      status = 1;
+    }
+  });
+}
+
+}  // namespace reconsim

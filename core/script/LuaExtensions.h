@@ -1,0 +1,45 @@
+// Functions that layers above core/script add to the `reconsim` Lua module.
+//
+// The rendering layer may not be a dependency of core/script (ARCHITECTURE.md:
+// core/render and core/script are siblings), yet scripts should call
+// `rs.render{...}`. So the program that links both registers the functions here
+// before it runs scripts, and every ScriptRunner state then has them. The
+// helpers below give such a function what the built-in ones use: the model and
+// pose behind a Model argument, and the sandbox's rules for files.
+#pragma once
+
+#include <string>
+#include <vector>
+
+struct lua_State;
+
+namespace reconsim {
+
+class Model;
+class State;
+
+struct LuaModuleFunction {
+  std::string name;                // reconsim.<name>
+  int (*function)(lua_State* L);  // a lua_CFunction; raise errors with luaL_error
+};
+
+// Adds (or replaces, by name) a module function for scripts run from now on.
+void add_lua_module_function(const std::string& name, int (*function)(lua_State* L));
+const std::vector<LuaModuleFunction>& lua_module_extensions();
+
+// The Model at stack index `index`, evaluated at its current pose (a Lua error
+// naming the argument when the value is not a Model). Valid until the script
+// changes the model.
+struct LuaModelView {
+  const Model* model = nullptr;
+  const State* pose = nullptr;
+  std::string folder;  // of the model's joint file; bone files are searched from there
+};
+LuaModelView check_lua_model(lua_State* L, int index);
+
+// The sandbox's verdict on a path, as an absolute path; throws std::runtime_error
+// naming the rule when the script may not write (read) there.
+std::string lua_writable_path(lua_State* L, const std::string& path);
+std::string lua_readable_path(lua_State* L, const std::string& path);
+
+}  // namespace reconsim
