@@ -7,6 +7,9 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The core libraries are linked into the tool-plugin SDK's shared library, so
+# they are compiled position-independent.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(RECONSIM_BUILD_GUI "Build the Qt host and tool plugins" ON)
 option(RECONSIM_BUILD_RENDER "Build the VTK rendering layer (core/geometry, core/render)" ON)
