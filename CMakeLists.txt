@@ -43,10 +43,20 @@ if(RECONSIM_BUILD_RENDER)
     RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
     InteractionStyle)
 endif()
+if(RECONSIM_BUILD_GUI)
+  if(NOT RECONSIM_BUILD_RENDER)
+    message(FATAL_ERROR "RECONSIM_BUILD_GUI needs RECONSIM_BUILD_RENDER")
+  endif()
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Test)
+  find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingQt InteractionWidgets)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(resources)
 add_subdirectory(app)
+if(RECONSIM_BUILD_GUI)
+  add_subdirectory(plugins)
+endif()
 
 # Benchmarks first: the test suite runs each of them once, briefly.
 if(RECONSIM_BUILD_BENCHMARKS AND NOT RECONSIM_SANITIZE)

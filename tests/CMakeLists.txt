@@ -30,6 +30,11 @@ if(RECONSIM_BUILD_RENDER)
   add_subdirectory(render)
 endif()
 
+# The Qt host and its tool plugins (label gui), defined in tests/gui/.
+if(RECONSIM_BUILD_GUI)
+  add_subdirectory(gui)
+endif()
+
 # The command-line program, run as a user runs it.
 if(TARGET reconsim)
   file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

@@ -1,0 +1,1 @@
+# The tool plugins: one folder each (filled in by the host work).

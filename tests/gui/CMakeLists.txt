@@ -1,0 +1,1 @@
+# GUI tests (filled in by the host work).
