@@ -14,3 +14,12 @@ add_executable(bench_script bench_script.cpp)
 target_link_libraries(bench_script PRIVATE reconsim_script benchmark::benchmark)
 target_compile_definitions(bench_script PRIVATE
   RECONSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Rendering (VTK, off-screen; starts its own Xvfb when DISPLAY is unset).
+if(TARGET reconsim_render)
+  add_executable(bench_render bench_render.cpp)
+  target_link_libraries(bench_render PRIVATE reconsim_render benchmark::benchmark
+    VTK::CommonCore VTK::RenderingCore)
+  target_compile_definitions(bench_render PRIVATE
+    RECONSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

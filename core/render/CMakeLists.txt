@@ -1,1 +1,20 @@
-# reconsim_render (filled in by the rendering work).
+# reconsim_render: the VTK scene of a model, its bone geometry, off-screen images and
+# animations (no Qt). Render.h and PrivateDisplay.h hold no VTK types, for the
+# command line and Lua; Scene.h is the VTK-level scene for the viewer.
+file(GLOB RECONSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(reconsim_render ${RECONSIM_RENDER_SOURCES})
+target_include_directories(reconsim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(reconsim_render
+  PUBLIC reconsim_io
+  PRIVATE
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonTransforms VTK::CommonExecutionModel
+    VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::FiltersModeling
+    VTK::FiltersHybrid VTK::FiltersGeometry VTK::ImagingCore VTK::ImagingGeneral
+    VTK::IOGeometry VTK::IOXML VTK::IOPLY VTK::IOImage VTK::IOMovie VTK::IOOggTheora
+    VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingAnnotation
+    VTK::InteractionStyle)
+# The object factories (vtkRenderWindow::New -> vtkXOpenGLRenderWindow, ...) are
+# registered by code the autoinit generates into this library's compilation, so a
+# caller linking reconsim_render needs no VTK setup of its own.
+vtk_module_autoinit(TARGETS reconsim_render MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
