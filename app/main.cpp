@@ -1,14 +1,35 @@
-// reconsim: the command-line entry point (usable without a display).
+// reconsim: the command-line entry point (usable without a display). With no
+// command, or `gui`, it opens the graphical host instead.
+#include <cstring>
 #include <iostream>
+#include <set>
+#include <string>
 
 #include "cli/Commands.h"
 #ifdef RECONSIM_HAVE_RENDER
 #include "cli/LuaRenderFunctions.h"
 #endif
+#ifdef RECONSIM_HAVE_GUI
+#include "gui/GuiMain.h"
+#endif
+
+namespace {
+
+// Whether the arguments name no command-line command: then they are the host's
+// (`reconsim`, `reconsim gui ...`, `reconsim model.jnt --plugin-path ...`).
+bool wants_gui(int argc, char** argv, const std::set<std::string>& commands) {
+  if (argc < 2) return true;
+  const std::string first = argv[1];
+  if (first == "gui") return true;
+  if (first == "-h" || first == "--help" || first == "--version") return false;
+  return commands.count(first) == 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"ReconSim: design musculoskeletal surgery on SIMM models", "reconsim"};
-  app.require_subcommand(1);
+  app.footer("With no command (or `reconsim gui [MODEL...]`) the graphical host opens.");
   int status = 0;
   reconsim::add_info_command(app, status);
   reconsim::add_check_command(app, status);
@@ -21,6 +42,18 @@ int main(int argc, char** argv) {
   reconsim::add_animate_command(app, status);
   reconsim::add_render_lua_functions();
 #endif
+#ifdef RECONSIM_HAVE_GUI
+  reconsim::add_plugins_command(app, status);
+  std::set<std::string> commands;
+  for (const CLI::App* sub : app.get_subcommands({})) commands.insert(sub->get_name());
+  if (wants_gui(argc, argv, commands)) {
+    // `reconsim gui ARGS` and `reconsim ARGS` take the same arguments.
+    const int skip = argc >= 2 && std::strcmp(argv[1], "gui") == 0 ? 1 : 0;
+    argv[skip] = argv[0];
+    return reconsim::gui::runGui(argc - skip, argv + skip);
+  }
+#endif
+  app.require_subcommand(1);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -15,6 +15,7 @@ void add_run_command(CLI::App& app, int& status);
 // With the render layer (RECONSIM_HAVE_RENDER):
 void add_render_command(CLI::App& app, int& status);
 void add_animate_command(CLI::App& app, int& status);
+void add_plugins_command(CLI::App& app, int& status);
 
 // Prints an error the way compilers do; used by every command.
 void print_error(const std::exception& error);

@@ -1,0 +1,24 @@
+// How the graphical host was started (`reconsim [gui] [MODEL...] [options]`).
+#pragma once
+
+#include <QString>
+#include <QStringList>
+
+namespace reconsim::gui {
+
+enum class RecoveryPolicy { Ask, Restore, Discard };
+
+struct GuiOptions {
+  QStringList models;       // opened at start; the shipped model when empty
+  QString muscleFile;       // for a single model given as a .jnt file
+  QStringList pluginPaths;  // --plugin-path, searched first
+  QString recoveryFolder;   // empty: RecoveryStore::defaultFolder()
+  int autosaveSeconds = 0;  // 0: RecoveryStore::defaultIntervalSeconds()
+  RecoveryPolicy recovery = RecoveryPolicy::Ask;
+  bool openDefaultModel = true;  // when `models` is empty
+  // Print the time from process start to the first rendered frame, then quit.
+  bool benchmarkStartup = false;
+  QString screenshot;  // save the window to this PNG after the first frame, then quit
+};
+
+}  // namespace reconsim::gui

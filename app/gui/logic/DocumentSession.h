@@ -1,0 +1,83 @@
+// One open model: its surgery session (the procedure log), the undo stack over
+// it, the current pose and the selection. The host's implementation of
+// ModelSession for one document; no widgets, so it is tested without a window.
+#pragma once
+
+#include <QString>
+#include <QUndoStack>
+#include <memory>
+
+#include "reconsim/sdk/ModelSession.h"
+#include "surgery/SurgerySession.h"
+
+namespace reconsim::gui {
+
+class DocumentSession : public sdk::ModelSession {
+  Q_OBJECT
+
+ public:
+  // Reads a .jnt file or a folder holding one (and its muscle file); throws
+  // reconsim::ParseError (a std::exception) on any problem in the files.
+  static std::unique_ptr<DocumentSession> open(const QString& path,
+                                               const QString& musclePath = QString());
+  DocumentSession(Model model, QString jointFile, QString muscleFile);
+  ~DocumentSession() override;
+
+  // ModelSession
+  bool hasModel() const override { return true; }
+  const Model& model() const override { return surgery_.model(); }
+  const State& state() const override { return state_; }
+  QString modelName() const override;
+  QString modelFolder() const override;
+  void setCoordinate(int coordinate, double value) override;
+  bool apply(const Operation& operation, QString* error = nullptr) override;
+  int selectedMuscle() const override { return selectedMuscle_; }
+  int selectedPathPoint() const override { return selectedPoint_; }
+  void setSelection(int muscle, int pathPoint = -1) override;
+  void reportProblem(const QString& toolId, const QString& message) override;
+
+  QUndoStack* undoStack() { return &undoStack_; }
+  const SurgerySession& surgery() const { return surgery_; }
+  QString jointFile() const { return jointFile_; }
+  QString muscleFile() const { return muscleFile_; }
+  // A document id unique in this process (autosave folders are named by it).
+  int serial() const { return serial_; }
+
+  // Modified since it was opened or last saved (also when restored from a crash).
+  bool isModified() const;
+  void setModified(bool modified);
+
+  // Writes the model beside its joint file (or to `jointFile` as DIR/BASE.jnt and
+  // DIR/BASE.msl), each through a temporary file and a rename, so that a failed
+  // save leaves the old files as they were. Throws std::exception with a message
+  // for the user; on success the document is clean and named by the new files.
+  void save();
+  void saveAs(const QString& jointFile);
+  // The procedure so far as a Lua script (SurgerySession::procedure).
+  QString procedure() const;
+
+  // For a restored document: its files are where the user had them, while the
+  // model came from the recovery folder.
+  void setFiles(const QString& jointFile, const QString& muscleFile);
+
+  // Called by the undo commands after the model changed (apply, undo, redo).
+  void modelEdited(const ModelPart& part);
+
+ signals:
+  void modifiedChanged(bool modified);
+
+ private:
+  void reevaluate();
+
+  SurgerySession surgery_;
+  State state_;
+  QUndoStack undoStack_;
+  QString jointFile_;
+  QString muscleFile_;
+  int selectedMuscle_ = -1;
+  int selectedPoint_ = -1;
+  bool forcedModified_ = false;
+  int serial_ = 0;
+};
+
+}  // namespace reconsim::gui

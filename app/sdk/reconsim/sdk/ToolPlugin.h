@@ -1,0 +1,36 @@
+// The interface a tool plugin implements (Qt's Plug & Paint pattern): a QObject
+// plugin with Q_PLUGIN_METADATA(IID RECONSIM_TOOL_PLUGIN_IID FILE "tool.json"),
+// where tool.json holds
+//   { "id": "viewer", "name": "Model viewer", "version": "1.0.0",
+//     "api_version": "1.0", "description": "..." }
+// The host reads that metadata before it loads the library and refuses a plugin
+// whose api_version has another major number than kApiMajor.
+#pragma once
+
+#include <QtPlugin>
+
+#include "reconsim/sdk/SdkVersion.h"
+
+class QWidget;
+
+namespace reconsim::sdk {
+
+class ModelSession;
+
+class ToolPlugin {
+ public:
+  virtual ~ToolPlugin() = default;
+
+  // The tool's window (the host puts it in a dock). `session` outlives the widget;
+  // the widget keeps its own state and talks to the model only through `session`.
+  // Called once, after the host has a QApplication.
+  virtual QWidget* createToolWidget(ModelSession* session, QWidget* parent) = 0;
+
+  // Where the dock goes first (Qt::DockWidgetArea as int, to keep this header
+  // free of QtWidgets); the user may move it, and the host restores that.
+  virtual int preferredDockArea() const = 0;
+};
+
+}  // namespace reconsim::sdk
+
+Q_DECLARE_INTERFACE(reconsim::sdk::ToolPlugin, RECONSIM_TOOL_PLUGIN_IID)

@@ -1,0 +1,97 @@
+// The viewer's window: the VTK scene of the session's model in a
+// QVTKOpenGLNativeWidget (rotate with the left button, pan with the middle or
+// shift-left, zoom with the wheel or right button), a tool bar (camera preset,
+// shaded or wireframe, color mode, muscle groups, screenshot) and the
+// coordinate sliders. A click without a drag picks the nearest muscle or path
+// point on the screen and makes it the session's selection.
+#pragma once
+
+#include <vtkNew.h>
+
+#include <QImage>
+#include <QPoint>
+#include <QSet>
+#include <QTimer>
+#include <QWidget>
+#include <map>
+#include <memory>
+
+#include "render/Render.h"
+
+class QComboBox;
+class QCheckBox;
+class QMenu;
+class QVTKOpenGLNativeWidget;
+class vtkGenericOpenGLRenderWindow;
+
+namespace reconsim::render {
+class ModelScene;
+}
+namespace reconsim::sdk {
+class ModelSession;
+struct ModelChange;
+}  // namespace reconsim::sdk
+
+namespace reconsim::viewer {
+
+class CoordinatePanel;
+
+class ViewerWidget : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit ViewerWidget(sdk::ModelSession* session, QWidget* parent = nullptr);
+  ~ViewerWidget() override;
+
+  CoordinatePanel* coordinates() const { return coordinates_; }
+  QVTKOpenGLNativeWidget* view() const { return view_; }
+  // What the view shows now (rendered afresh).
+  Q_INVOKABLE QImage grabFrame();
+  bool saveScreenshot(const QString& png);
+  // Where muscle `m`'s path point `k` is drawn, in the view's widget coordinates
+  // (for picking and tests); false when it is not on screen.
+  bool pointOnScreen(int muscle, int point, QPointF* where) const;
+  // The same for callers that know the widget only by its meta-object (tests);
+  // (-1, -1) when not on screen.
+  Q_INVOKABLE QPointF screenPosition(int muscle, int point) const;
+  // Picks what is drawn nearest to `position` (widget coordinates), within a few
+  // pixels, and makes it the selection; false when nothing is near.
+  bool pickAt(const QPoint& position);
+  void setGroupVisible(const QString& group, bool visible);
+
+ signals:
+  void frameRendered();
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  void onModelChanged(const sdk::ModelChange& change);
+  void rebuildScene();
+  void refresh();  // scene update and render for the session's pose
+  void applySelection();
+  void applyVisibility();
+  void render();
+  void rebuildGroupMenu();
+  void stepHeldKeys();
+  bool handleKey(QKeyEvent* event, bool pressed);
+
+  sdk::ModelSession* session_;
+  QVTKOpenGLNativeWidget* view_;
+  vtkNew<vtkGenericOpenGLRenderWindow> window_;
+  std::unique_ptr<render::ModelScene> scene_;
+  render::RenderOptions options_;
+  CoordinatePanel* coordinates_;
+  QComboBox* viewBox_;
+  QComboBox* colorBox_;
+  QCheckBox* wireframeBox_;
+  QMenu* groupMenu_;
+  QSet<QString> hiddenGroups_;
+  QPoint pressPosition_;
+  bool viewFitted_ = false;
+  // Keys held down: coordinate -> direction (+1, -1); stepped by a timer.
+  std::map<int, int> held_;
+  QTimer keyTimer_;
+};
+
+}  // namespace reconsim::viewer
