@@ -21,5 +21,7 @@ if(TARGET reconsim_render)
   target_link_libraries(bench_render PRIVATE reconsim_render benchmark::benchmark
     VTK::CommonCore VTK::RenderingCore)
   target_compile_definitions(bench_render PRIVATE
-    RECONSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    RECONSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    RECONSIM_EXECUTABLE="$<TARGET_FILE:reconsim>")
+  add_dependencies(bench_render reconsim)
 endif()

@@ -10,6 +10,9 @@
 //                          /viewer as ModelScene draws by default, /antialiased
 //                          with FXAA as the images of Render.h are drawn
 //   BM_RenderImage         a whole render_image at 800x600, warm
+//   BM_ReconsimRenderCold  `reconsim render --out X.png` run as a user runs it, a new
+//                          process each time, with DISPLAY unset: its own private
+//                          Xvfb, the model and bones read, one 800x600 image
 //
 // Bones: the shipped model's own (surrogates) when present, else OpenSim's geometry
 // from ../shared/data when present, else none (the label says which). When DISPLAY
@@ -22,6 +25,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <random>
@@ -171,6 +175,23 @@ void BM_RenderImage(benchmark::State& bench) {
   bench.SetLabel(label + ", 800x600");
 }
 BENCHMARK(BM_RenderImage)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+#ifdef RECONSIM_EXECUTABLE
+void BM_ReconsimRenderCold(benchmark::State& bench) {
+  const std::string png = temporary_png("cold");
+  const std::string command = std::string("env -u DISPLAY '") + RECONSIM_EXECUTABLE +
+                              "' render --out '" + png + "' >/dev/null 2>&1";
+  for (auto _ : bench) {
+    if (std::system(command.c_str()) != 0) {
+      bench.SkipWithError("reconsim render failed");
+      break;
+    }
+  }
+  fs::remove(png);
+  bench.SetLabel("a new process each time, its own Xvfb, 800x600");
+}
+BENCHMARK(BM_ReconsimRenderCold)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+#endif
 
 }  // namespace
 
