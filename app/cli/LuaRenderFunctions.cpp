@@ -204,24 +204,11 @@ int lua_animate(lua_State* L) {
   return 1;
 }
 
-// C++ exceptions become Lua errors carrying their message (after the C++ frames
-// are gone, so nothing is skipped by the longjmp-free unwinding of Lua's C++ build).
-template <int (*Function)(lua_State*)>
-int protect(lua_State* L) {
-  std::string message;
-  try {
-    return Function(L);
-  } catch (const std::exception& error) {
-    message = error.what();
-  }
-  return luaL_error(L, "%s", message.c_str());
-}
-
 }  // namespace
 
 void add_render_lua_functions() {
-  add_lua_module_function("render", protect<lua_render>);
-  add_lua_module_function("animate", protect<lua_animate>);
+  add_lua_module_function("render", protect_lua_call<lua_render>);
+  add_lua_module_function("animate", protect_lua_call<lua_animate>);
 }
 
 }  // namespace reconsim

@@ -13,6 +13,7 @@
 #include "io/NumberFormat.h"
 #include "model/Evaluation.h"
 #include "model/Units.h"
+#include "script/LuaExtensions.h"
 #include "surgery/SurgerySession.h"
 
 namespace reconsim::lua {
@@ -75,17 +76,11 @@ struct MuscleHandle {
   std::string name;
 };
 
-// C++ exceptions become Lua errors carrying their message. Lua's own errors (a
-// failed luaL_check...) pass through untouched.
+// C++ exceptions become Lua errors (LuaExtensions.h: the same for the functions
+// that layers above add).
 template <int (*Function)(lua_State*)>
 int protect(lua_State* L) {
-  std::string message;
-  try {
-    return Function(L);
-  } catch (const std::exception& error) {
-    message = error.what();
-  }
-  return luaL_error(L, "%s", message.c_str());
+  return protect_lua_call<Function>(L);
 }
 
 inline ModelHandle& check_model(lua_State* L, int index) {

@@ -8,10 +8,11 @@
 // pose behind a Model argument, and the sandbox's rules for files.
 #pragma once
 
+#include <lauxlib.h>
+
+#include <exception>
 #include <string>
 #include <vector>
-
-struct lua_State;
 
 namespace reconsim {
 
@@ -41,5 +42,19 @@ LuaModelView check_lua_model(lua_State* L, int index);
 // naming the rule when the script may not write (read) there.
 std::string lua_writable_path(lua_State* L, const std::string& path);
 std::string lua_readable_path(lua_State* L, const std::string& path);
+
+// Wraps a function for Lua: a C++ exception becomes a Lua error carrying its
+// message, raised once the C++ frames are gone. Lua's own errors (a failed
+// luaL_check...) pass through untouched.
+template <int (*Function)(lua_State*)>
+int protect_lua_call(lua_State* L) {
+  std::string message;
+  try {
+    return Function(L);
+  } catch (const std::exception& error) {
+    message = error.what();
+  }
+  return luaL_error(L, "%s", message.c_str());
+}
 
 }  // namespace reconsim
