@@ -42,6 +42,13 @@ reconsim_gui_test(test_gui_host HostTest.cpp
 reconsim_gui_test(test_gui_plugins PluginTest.cpp
   wrongApiAndCorruptAreRefused duplicateIdIsRefused exceptionsFromToolsAreReported)
 
+# The tests of each tool: tests/gui/tools/<tool>.cmake, calling reconsim_gui_test
+# (and add_dependencies on the tool's plugin target).
+file(GLOB _tool_test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cmake)
+foreach(_list ${_tool_test_lists})
+  include(${_list})
+endforeach()
+
 # `reconsim plugins --json` lists the refused plugins with reasons, without a display.
 add_test(NAME gui.cli.plugins_json COMMAND ${CMAKE_COMMAND}
   -DRECONSIM=$<TARGET_FILE:reconsim>
