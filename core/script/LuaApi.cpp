@@ -415,6 +415,8 @@ const luaL_Reg kModelMethods[] = {
     {"set_joint_axis", protect<model_set_joint_axis>},
     {"set_coordinate", protect<model_set_coordinate>},
     {"remove_muscle", protect<model_remove_muscle>},
+    {"restore_joint", protect<model_restore_joint>},
+    {"attach_point_to_bone", protect<model_attach_point_to_bone>},
     {"undo", protect<model_undo>},
     {"redo", protect<model_redo>},
     {"procedure", protect<model_procedure>},

@@ -178,6 +178,8 @@ int model_set_joint_constant(lua_State* L);
 int model_set_joint_axis(lua_State* L);
 int model_set_coordinate(lua_State* L);
 int model_remove_muscle(lua_State* L);
+int model_restore_joint(lua_State* L);
+int model_attach_point_to_bone(lua_State* L);
 int model_undo(lua_State* L);
 int model_redo(lua_State* L);
 int model_procedure(lua_State* L);

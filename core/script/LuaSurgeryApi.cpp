@@ -6,8 +6,10 @@
 #include <sstream>
 
 #include "io/ModelWriter.h"
+#include "io/SegmentSurface.h"
 #include "script/LuaBinding.h"
 #include "script/ScriptRunner.h"
+#include "surgery/AttachToBone.h"
 
 namespace reconsim::lua {
 
@@ -189,6 +191,33 @@ int model_set_coordinate(lua_State* L) {
 }
 int model_remove_muscle(lua_State* L) {
   return apply_and_return(L, RemoveMuscle{luaL_checkstring(L, 2)});
+}
+int model_restore_joint(lua_State* L) {
+  return apply_and_return(L, RestoreJoint{luaL_checkstring(L, 2)});
+}
+
+// m:attach_point_to_bone("SOL", 2): the point onto the closest surface point of its
+// segment's bones, read from the model's folder. The procedure records the
+// MovePathPoint, so it replays without the bone files. Returns the new {x, y, z}.
+int model_attach_point_to_bone(lua_State* L) {
+  ScriptModel& m = *check_model(L, 1);
+  const std::string muscle = luaL_checkstring(L, 2);
+  const int index = index_argument(L, 3);
+  const Muscle& target = m.model().muscles[muscle_by_name(m.model(), muscle)];
+  if (index < 0 || index >= static_cast<int>(target.points.size())) {
+    throw std::invalid_argument("muscle " + muscle + " has no point " + std::to_string(index + 1) +
+                                " (it has " + std::to_string(target.points.size()) + ")");
+  }
+  const std::vector<BoneMesh> bones = read_segment_bones(
+      m.model(), target.points[index].segment, bone_folders(m.folder, m.model().bone_path));
+  const MovePathPoint op = attach_point_to_bone(m.model(), bones, muscle, index);
+  m.apply(op);
+  lua_createtable(L, 3, 0);
+  for (int k = 0; k < 3; ++k) {
+    lua_pushnumber(L, op.position[k]);
+    lua_seti(L, -2, k + 1);
+  }
+  return 1;
 }
 
 int model_undo(lua_State* L) {

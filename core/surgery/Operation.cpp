@@ -1,10 +1,12 @@
 #include "surgery/Operation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "model/Units.h"
 
@@ -123,6 +125,40 @@ void check_change(const Model& model, const std::string& muscle, MuscleParameter
     fail(std::string(to_string(p)) + " of " + muscle + " would become " + lua_number(result) +
          " m; it must stay positive");
   }
+}
+
+// For RestoreJoint: the kinematic functions the original joint's dofs use, as
+// (index in `model`, index in `original`) pairs, each once. Throws when the joint
+// or one of its functions is missing from either model.
+std::vector<std::pair<int, int>> restored_functions(const Model& model, const Model& original,
+                                                    const std::string& joint) {
+  joint_index(model, joint);
+  const int j = original.find_joint(joint);
+  if (j < 0) fail("joint " + joint + " is not in the original model");
+  std::vector<std::pair<int, int>> functions;
+  for (const Dof& dof : original.joints[j].dofs) {
+    for (const DofTerm& term : dof.terms) {
+      if (term.kind != DofTerm::Kind::Function) continue;
+      if (term.function < 0 || term.function >= static_cast<int>(original.functions.size())) {
+        fail("joint " + joint + " of the original model uses a function that it does not have");
+      }
+      const std::string& name = original.functions[term.function].name;
+      const int current = model.find_function(name);
+      if (current < 0) {
+        fail("joint " + joint + " uses function " + name + ", which is no longer in the model");
+      }
+      const std::pair<int, int> pair{current, term.function};
+      if (std::find(functions.begin(), functions.end(), pair) == functions.end()) {
+        functions.push_back(pair);
+      }
+    }
+  }
+  // The joint's own function terms then name functions by index in `model`: the
+  // same functions only if the indices agree (operations never add or remove any).
+  for (const auto& [current, loaded] : functions) {
+    if (current != loaded) fail("the functions of joint " + joint + " have moved since loading");
+  }
+  return functions;
 }
 
 }  // namespace
@@ -359,6 +395,7 @@ void validate(const Model& model, const Model& original, const Operation& op) {
             }
           },
           [&](const RemoveMuscle& o) { muscle_index(model, o.muscle); },
+          [&](const RestoreJoint& o) { restored_functions(model, original, o.joint); },
       },
       op);
 }
@@ -388,6 +425,9 @@ ModelPart part_changed_by(const Model& model, const Operation& op) {
             return ModelPart{ModelPart::Kind::Coordinate, model.find_coordinate(o.coordinate)};
           },
           [&](const RemoveMuscle&) { return ModelPart{ModelPart::Kind::MuscleList, -1}; },
+          [&](const RestoreJoint& o) {
+            return ModelPart{ModelPart::Kind::Kinematics, model.find_joint(o.joint)};
+          },
           [&](const auto& o) {
             return ModelPart{ModelPart::Kind::Muscle, model.find_muscle(o.muscle)};
           },
@@ -500,6 +540,14 @@ void apply_operation(Model& model, const Model& original, const Operation& op) {
             model.muscles.erase(model.muscles.begin() + model.find_muscle(o.muscle));
             model.rebuild_groups();  // groups hold muscle indices
           },
+          [&](const RestoreJoint& o) {
+            const std::vector<std::pair<int, int>> functions =
+                restored_functions(model, original, o.joint);
+            model.joints[model.find_joint(o.joint)] = original.joints[original.find_joint(o.joint)];
+            for (const auto& [current, loaded] : functions) {
+              model.functions[current] = original.functions[loaded];
+            }
+          },
       },
       op);
 }
@@ -611,6 +659,7 @@ std::string to_lua(const Model& model, const Operation& op) {
                    (degrees ? lua_degrees(o.value) : lua_number(o.value)) + ")";
           },
           [&](const RemoveMuscle& o) { return "m:remove_muscle(" + quoted(o.muscle) + ")"; },
+          [&](const RestoreJoint& o) { return "m:restore_joint(" + quoted(o.joint) + ")"; },
       },
       op);
 }

@@ -184,15 +184,24 @@ struct RemoveMuscle {
   std::string muscle;
 };
 
+// Back to the joint's definition as loaded (the session's original model), with
+// every kinematic function its dofs use: a spline dragged in the joint editor is
+// part of the joint as the user sees it. (A function shared with another joint
+// goes back for that joint too.)
+// Lua: m:restore_joint("knee")
+struct RestoreJoint {
+  std::string joint;
+};
+
 using Operation =
     std::variant<SetMuscleParameter, ChangeTendonLength, ChangeFiberLength, Tenotomy,
                  AddPathPoint, MovePathPoint, DeletePathPoint, SetPointSegment, SetPointRange,
                  ClearPointRange, TendonTransfer, RestoreMuscle, MoveFunctionPoint,
                  AddFunctionPoint, DeleteFunctionPoint, SetJointConstant, SetJointAxis,
-                 SetCoordinate, RemoveMuscle>;
+                 SetCoordinate, RemoveMuscle, RestoreJoint>;
 
 // Throws std::invalid_argument with a message for the user when `op` cannot be
-// applied to `model` (`original` is needed by RestoreMuscle).
+// applied to `model` (`original` is needed by RestoreMuscle and RestoreJoint).
 void validate(const Model& model, const Model& original, const Operation& op);
 
 // Validates, then applies. On an error the model is unchanged.
@@ -200,9 +209,11 @@ void apply_operation(Model& model, const Model& original, const Operation& op);
 
 // What an operation replaces: the whole muscle, joint, kinematic function or
 // coordinate it edits (by index), or the whole list of muscles when it removes one
-// (operations never add or remove joints, functions or coordinates).
+// (operations never add or remove joints, functions or coordinates). Kinematics:
+// all joints and all kinematic functions, replaced as a whole (a RestoreJoint
+// changes a joint and its functions; `index` is that joint).
 struct ModelPart {
-  enum class Kind { Muscle, Joint, Function, Coordinate, MuscleList };
+  enum class Kind { Muscle, Joint, Function, Coordinate, MuscleList, Kinematics };
   Kind kind = Kind::Muscle;
   int index = -1;
 };

@@ -18,6 +18,9 @@ void SurgerySession::apply(const Operation& op) {
     case ModelPart::Kind::Function: done.before = current_.functions[part.index]; break;
     case ModelPart::Kind::Coordinate: done.before = current_.coordinates[part.index]; break;
     case ModelPart::Kind::MuscleList: done.before = current_.muscles; break;
+    case ModelPart::Kind::Kinematics:
+      done.before = Kinematics{current_.joints, current_.functions};
+      break;
   }
   apply_operation(current_, original_, op);
   done_.push_back(std::move(done));
@@ -42,6 +45,12 @@ void SurgerySession::restore(const Done& done) {
       current_.muscles = std::get<std::vector<Muscle>>(done.before);
       current_.rebuild_groups();
       break;
+    case ModelPart::Kind::Kinematics: {
+      const Kinematics& before = std::get<Kinematics>(done.before);
+      current_.joints = before.joints;
+      current_.functions = before.functions;
+      break;
+    }
   }
 }
 

@@ -38,11 +38,17 @@ class SurgerySession {
   std::string procedure() const;
 
  private:
+  // All joints and kinematic functions (ModelPart::Kind::Kinematics).
+  struct Kinematics {
+    std::vector<Joint> joints;
+    std::vector<KinematicFunction> functions;
+  };
   struct Done {
     Operation op;
     ModelPart part;
     // What the edit replaced.
-    std::variant<Muscle, Joint, KinematicFunction, Coordinate, std::vector<Muscle>> before;
+    std::variant<Muscle, Joint, KinematicFunction, Coordinate, std::vector<Muscle>, Kinematics>
+        before;
   };
 
   void restore(const Done& done);

@@ -24,7 +24,7 @@ class RandomOperations {
   Operation next(const Model& model) {
     const Muscle& muscle = pick(model.muscles);
     const int n = static_cast<int>(muscle.points.size());
-    switch (integer(0, 18)) {
+    switch (integer(0, 19)) {
       case 0: {
         const auto p = static_cast<MuscleParameter>(integer(0, kMuscleParameterCount - 1));
         double v = 0;
@@ -115,6 +115,7 @@ class RandomOperations {
         // Rarely, so that sequences keep muscles to edit.
         if (integer(0, 3) == 0) return RemoveMuscle{muscle.name};
         return SetCoordinate{pick(model.coordinates).name, 0.0};
+      case 18: return RestoreJoint{pick(model.joints).name};
       default:
         return SetJointAxis{pick(model.joints).name, integer(0, 2), point()};
     }

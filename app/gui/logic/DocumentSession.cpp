@@ -29,6 +29,8 @@ sdk::ModelChange toChange(const ModelPart& part) {
       return {Kind::Coordinate, part.index};
     case ModelPart::Kind::MuscleList:
       return {Kind::MuscleList, -1};
+    case ModelPart::Kind::Kinematics:
+      return {Kind::Kinematics, part.index};
   }
   return {};
 }

@@ -14,6 +14,10 @@ struct ModelChange {
     Coordinate,  // model().coordinates[index] (its default value, range, ...)
     MuscleList,  // muscles were removed or put back: indices may have moved
     Everything,  // a different model (opened, restored, or another document)
+    // Since API 1.1. Joints and kinematic functions: any of model().joints and
+    // model().functions may have been replaced (a joint restored with its
+    // functions); index is the joint the edit was about. Counts are unchanged.
+    Kinematics,
   };
   Kind kind = Kind::Everything;
   int index = -1;

@@ -7,9 +7,11 @@
 namespace reconsim::sdk {
 
 inline constexpr int kApiMajor = 1;
-inline constexpr int kApiMinor = 0;
-inline constexpr const char* kApiVersion = "1.0";
+inline constexpr int kApiMinor = 1;
+inline constexpr const char* kApiVersion = "1.1";
 
 }  // namespace reconsim::sdk
 
+// The IID stays "/1.0" through the 1.x versions: a plugin built for 1.0 still
+// casts to the interface of a 1.1 host.
 #define RECONSIM_TOOL_PLUGIN_IID "org.reconsim.ToolPlugin/1.0"
