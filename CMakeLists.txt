@@ -41,7 +41,8 @@ if(RECONSIM_BUILD_RENDER)
     ImagingCore ImagingGeneral
     IOGeometry IOXML IOPLY IOImage IOMovie IOOggTheora
     RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
-    InteractionStyle)
+    InteractionStyle
+    ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2 IOExport IOExportPDF)
 endif()
 if(RECONSIM_BUILD_GUI)
   if(NOT RECONSIM_BUILD_RENDER)

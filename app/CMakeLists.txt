@@ -14,10 +14,13 @@ add_library(reconsim_cli STATIC
 target_include_directories(reconsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reconsim_cli PUBLIC reconsim_io reconsim_script nlohmann_json::nlohmann_json
                       CLI11::CLI11)
-# Pictures (reconsim render/animate, rs.render/rs.animate) with the render layer.
+# Pictures (reconsim render/animate, rs.render/rs.animate) and plots (rs.plot,
+# rs.plot_data) with the render layer.
 if(TARGET reconsim_render)
-  target_sources(reconsim_cli PRIVATE cli/RenderCommand.cpp cli/LuaRenderFunctions.cpp)
-  target_include_directories(reconsim_cli PRIVATE ${LUA_INCLUDE_DIR})
+  target_sources(reconsim_cli PRIVATE cli/RenderCommand.cpp cli/LuaRenderFunctions.cpp
+                 cli/LuaPlotFunctions.cpp)
+  # PUBLIC: LuaRenderFunctions.h holds the Lua argument table the plot functions share.
+  target_include_directories(reconsim_cli PUBLIC ${LUA_INCLUDE_DIR})
   target_link_libraries(reconsim_cli PUBLIC reconsim_render)
   target_compile_definitions(reconsim_cli PUBLIC RECONSIM_HAVE_RENDER)
 endif()
@@ -37,14 +40,14 @@ include(GNUInstallDirs)
 set(RECONSIM_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/reconsim/plugins CACHE INTERNAL "")
 set(RECONSIM_INSTALL_PLUGINDIR ${CMAKE_INSTALL_LIBDIR}/reconsim/plugins CACHE INTERNAL "")
 set(RECONSIM_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/reconsim)
-set(RECONSIM_SDK_API_VERSION 1.0)
+set(RECONSIM_SDK_API_VERSION 1.1)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 # reconsim_sdk: the tool-plugin SDK. A shared library holding the moc of the SDK's
 # QObjects and, whole, the core static libraries, so that the host and every
 # plugin use one copy of the model code. Versioned with the tool API.
 set(RECONSIM_CORE_LIBRARIES reconsim_model reconsim_io reconsim_surgery reconsim_script
-    reconsim_render)
+    reconsim_plot reconsim_render)
 add_library(reconsim_sdk SHARED sdk/ModelSession.cpp
   sdk/reconsim/sdk/ModelSession.h sdk/reconsim/sdk/ModelChange.h sdk/reconsim/sdk/ToolPlugin.h
   sdk/reconsim/sdk/SdkVersion.h sdk/reconsim/sdk/SdkExport.h)
@@ -96,7 +99,7 @@ set_target_properties(reconsim PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INST
 
 # The installed SDK: headers, the library, and the CMake package.
 install(DIRECTORY sdk/reconsim DESTINATION ${RECONSIM_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
-foreach(part model io surgery render script)
+foreach(part model io surgery plot render script)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/${part} DESTINATION ${RECONSIM_INSTALL_INCLUDEDIR}
           FILES_MATCHING PATTERN "*.h")
 endforeach()

@@ -25,3 +25,11 @@ if(TARGET reconsim_render)
     RECONSIM_EXECUTABLE="$<TARGET_FILE:reconsim>")
   add_dependencies(bench_render reconsim)
 endif()
+
+# The plot maker: curves and chart updates after an edit, and drawing off-screen.
+if(TARGET reconsim_render)
+  add_executable(bench_plot bench_plot.cpp)
+  target_link_libraries(bench_plot PRIVATE reconsim_render benchmark::benchmark
+    VTK::CommonCore VTK::RenderingCore VTK::ViewsContext2D)
+  target_compile_definitions(bench_plot PRIVATE RECONSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -22,6 +22,13 @@ add_library(reconsim_surgery ${RECONSIM_SURGERY_SOURCES})
 target_include_directories(reconsim_surgery PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reconsim_surgery PUBLIC reconsim_model)
 
+# reconsim_plot: the plot maker's curves, snapshots and CSV (section 3.3; model and
+# io only, no VTK or Qt: the charts are in render/PlotChart.h).
+file(GLOB RECONSIM_PLOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plot/*.cpp)
+add_library(reconsim_plot ${RECONSIM_PLOT_SOURCES})
+target_include_directories(reconsim_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(reconsim_plot PUBLIC reconsim_model reconsim_io)
+
 # reconsim_script: Lua 5.4 bindings and the sandboxed runner. Lua built as C++
 # (Debian's lua5.4-c++) so that Lua errors unwind C++ frames properly.
 find_path(LUA_INCLUDE_DIR lua.h PATH_SUFFIXES lua5.4 REQUIRED)

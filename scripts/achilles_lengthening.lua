@@ -14,6 +14,10 @@
 --   achilles_lengthening.json       (per condition: the ankle_pf moment and each
 --                                    lengthened muscle's force and ankle moment at
 --                                    the Chapter 5 pose, the curve's peak)
+--   achilles_pre_ankle_pf.png/.pdf, achilles_plus1cm_ankle_pf.png/.pdf,
+--   achilles_plus2cm_ankle_pf.png/.pdf  (plots of the curve, the lengthened ones
+--       with the pre curve dashed; drawn only by the reconsim program built with
+--       the render layer; docs/plots.md)
 local rs = require("reconsim")
 local out = arg[1] or "out"
 
@@ -30,6 +34,20 @@ local function pose(m, hip, knee, ankle)
 end
 
 local m = rs.load_default()
+
+-- The plantarflexion moment plot of a condition, PNG and PDF, the pre-operative
+-- curve beside the others (rs.plot returns the curves it drew).
+local pre_plot
+local function plot(name)
+  if not rs.plot then return end  -- a build without the render layer
+  local p = rs.plot{model = m, coord = "ankle_angle", from = -40, to = 30, points = 71,
+                    groups = "ankle_pf", width = 900, height = 600,
+                    title = "ankle plantarflexion moment, Achilles " .. name,
+                    compare = pre_plot, compare_label = pre_plot and "pre" or nil,
+                    files = {out .. "/achilles_" .. name .. "_ankle_pf.png",
+                             out .. "/achilles_" .. name .. "_ankle_pf.pdf"}}
+  pre_plot = pre_plot or p
+end
 local summary = {chapter5_pose = {hip_flexion = 10, knee_angle = -20, ankle_angle = 10},
                  conditions = {}}
 for _, c in ipairs(conditions) do
@@ -39,6 +57,7 @@ for _, c in ipairs(conditions) do
   pose(m, 0, 0, 0)
   local curve = m:sweep{coord = "ankle_angle", from = -40, to = 30, step = 1, group = "ankle_pf"}
   rs.write_csv(out .. "/achilles_" .. c.name .. "_ankle_pf.csv", curve)
+  plot(c.name)
   local peak, at = math.huge, nil  -- plantarflexion moments are negative
   for i = 1, #curve.x do
     if curve.y[i] < peak then peak, at = curve.y[i], curve.x[i] end

@@ -15,6 +15,9 @@
 --   hamstring_CASE_hip_ext.csv    (x = hip flexion deg, y = hip extension moment N m)
 --   hamstring_lengthening.json    (per case: the moments at the Chapter 5 pose, the
 --                                  lengthened muscle's force there, curve peaks)
+--   hamstring_CASE_knee_bend.png/.pdf, hamstring_CASE_hip_ext.png/.pdf  (plots of
+--       the curves, the lengthened cases with the pre curve dashed; drawn only by
+--       the reconsim program built with the render layer; docs/plots.md)
 local rs = require("reconsim")
 local out = arg[1] or "out"
 
@@ -38,6 +41,27 @@ for _, mu in ipairs({"SEMIMEM", "SEMITEN"}) do
   end
 end
 
+-- A case's knee flexion and hip extension moment plots beside the pre-operative.
+local pre_plots = {}
+local function plot(name)
+  if not rs.plot then return end  -- a build without the render layer
+  local plots = {
+    knee_bend = {coord = "knee_angle", from = -90, to = 0, points = 91, groups = "knee_bend"},
+    hip_ext = {coord = "hip_flexion", from = -10, to = 90, points = 101, groups = "hip_ext"},
+  }
+  for _, curve in ipairs({"knee_bend", "hip_ext"}) do
+    pose(0, 0, 0)
+    local spec = plots[curve]
+    spec.model, spec.width, spec.height = m, 900, 600
+    spec.title = curve .. " moment, " .. name
+    spec.compare, spec.compare_label = pre_plots[curve], pre_plots[curve] and "pre" or nil
+    spec.files = {out .. "/hamstring_" .. name .. "_" .. curve .. ".png",
+                  out .. "/hamstring_" .. name .. "_" .. curve .. ".pdf"}
+    local p = rs.plot(spec)
+    pre_plots[curve] = pre_plots[curve] or p
+  end
+end
+
 local summary = {}
 for _, c in ipairs(cases) do
   if c.muscle then m:lengthen_tendon(c.muscle, c.metres) end
@@ -47,6 +71,7 @@ for _, c in ipairs(cases) do
   local hip = m:sweep{coord = "hip_flexion", from = -10, to = 90, step = 1, group = "hip_ext"}
   rs.write_csv(out .. "/hamstring_" .. c.name .. "_knee_bend.csv", knee)
   rs.write_csv(out .. "/hamstring_" .. c.name .. "_hip_ext.csv", hip)
+  plot(c.name)
   local kp, ka = most_negative(knee)
   local hp, ha = most_negative(hip)
   pose(10, -20, 10)

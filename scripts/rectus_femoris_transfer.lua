@@ -23,6 +23,11 @@
 --   rf_CASE_rf_moment_arm.csv                      (RF's knee moment arm, m)
 --   rectus_femoris_transfer.json  (per case: at knee 0, -30, -60 and -90 the group
 --       moments, RF's moment and moment arm; RF's path; the procedures)
+--   rf_CASE_knee_moment_arm.png/.pdf  (RF's knee moment arm versus knee angle, the
+--       transfers with the pre curve dashed; drawn only by the reconsim program
+--       built with the render layer; docs/plots.md)
+--   rf_CASE_knee_moments.png/.pdf     (the knee_ext and knee_bend group moments and
+--       RF's own, likewise)
 local rs = require("reconsim")
 local out = arg[1] or "out"
 
@@ -62,10 +67,35 @@ local function curves(tag)
   return {at = at}
 end
 
+-- Plots of each case beside the pre-operative curves.
+local pre_plots = {}
+local function plot(tag)
+  if not rs.plot then return end  -- a build without the render layer
+  neutral()
+  local plots = {
+    knee_moment_arm = {quantity = "moment_arm", muscles = {"RF"},
+                       title = "RF knee moment arm, " .. tag},
+    knee_moments = {groups = {"knee_ext", "knee_bend"}, muscles = {"RF"},
+                    title = "knee moments, " .. tag},
+  }
+  for _, name in ipairs({"knee_moment_arm", "knee_moments"}) do
+    local spec = plots[name]
+    spec.model, spec.coord, spec.from, spec.to, spec.points = m, "knee_angle", -90, 0, 91
+    spec.width, spec.height = 900, 600
+    spec.compare, spec.compare_label = pre_plots[name], pre_plots[name] and "pre" or nil
+    spec.files = {out .. "/rf_" .. tag .. "_" .. name .. ".png",
+                  out .. "/rf_" .. tag .. "_" .. name .. ".pdf"}
+    local p = rs.plot(spec)
+    pre_plots[name] = pre_plots[name] or p
+  end
+end
+
 local summary = {pre = curves("pre")}
+plot("pre")
 
 m:transfer("RF", {segment = "tibia", point = SAR_INSERTION})
 summary.insertion_only = curves("insertion_only")
+plot("insertion_only")
 summary.insertion_only.procedure = m:procedure()
 m:undo()
 
@@ -75,5 +105,6 @@ m:transfer("RF", {segment = "tibia", point = SAR_INSERTION})
 m:add_point("RF", 3, {segment = "tibia", point = SAR_TIBIA[1]})
 m:add_point("RF", 4, {segment = "tibia", point = SAR_TIBIA[2]})
 summary.sartorius_path = curves("sartorius_path")
+plot("sartorius_path")
 summary.sartorius_path.procedure = m:procedure()
 rs.write_json(out .. "/rectus_femoris_transfer.json", summary)

@@ -16,6 +16,9 @@
 --       condition the peak active force, its angle, and the change of the peak
 --       relative to nominal, percent, and the active force at the Chapter 5 body
 --       position, Figure 5.1: hip flexion 10, knee -20, ankle 10 deg, others 0)
+--   sensitivity_MUSCLE.png/.pdf  (the nominal active force curve and, dashed, those
+--       of the four changes; drawn only by the reconsim program built with the
+--       render layer; docs/plots.md)
 local rs = require("reconsim")
 local out = arg[1] or "out"
 
@@ -42,6 +45,11 @@ for _, spec in ipairs(muscles) do
                  optimal_fiber_length = h.optimal_fiber_length,
                  conditions = {}}
   local nominal_peak
+  local changed = {}  -- the curves of the changed conditions, for the plot
+  local function plot_spec()
+    return {model = m, coord = spec.coord, from = spec.from, to = spec.to,
+            points = spec.to - spec.from + 1, quantity = "active_force", muscles = spec.name}
+  end
   for _, c in ipairs(conditions) do
     if c.apply then c.apply(m, spec.name) end
     m:set{hip_flexion = 0, hip_adduction = 0, hip_rotation = 0, knee_angle = 0,
@@ -49,6 +57,7 @@ for _, spec in ipairs(muscles) do
     local t = m:sweep{coord = spec.coord, from = spec.from, to = spec.to, step = 1,
                       quantity = "active_force", muscles = {spec.name}}
     rs.write_csv(out .. "/sensitivity_" .. spec.name .. "_" .. c.name .. ".csv", t)
+    if rs.plot_data and c.apply then changed[c.name] = rs.plot_data(plot_spec()) end
     local best, at = -math.huge, nil
     for i = 1, #t.x do
       if t.y[i] > best then best, at = t.y[i], t.x[i] end
@@ -64,6 +73,16 @@ for _, spec in ipairs(muscles) do
       optimal_fiber_length = h.optimal_fiber_length,
     }
     if c.apply then m:undo() end
+  end
+  if rs.plot then  -- a build with the render layer; the model is nominal again
+    m:set{hip_flexion = 0, hip_adduction = 0, hip_rotation = 0, knee_angle = 0,
+          ankle_angle = 0, subtalar_angle = 0, mtp_angle = 0}
+    local p = plot_spec()
+    p.title, p.width, p.height = spec.name .. " active force, nominal and 5% changes", 900, 600
+    p.snapshots = changed
+    p.files = {out .. "/sensitivity_" .. spec.name .. ".png",
+               out .. "/sensitivity_" .. spec.name .. ".pdf"}
+    rs.plot(p)
   end
   summary[spec.name] = entry
 end

@@ -34,6 +34,10 @@
 --   tibpost_pre.png, tibpost_post.png  (medial view of the leg, TIBPOST highlighted:
 --       behind the medial malleolus before, in front of the ankle after; drawn only
 --       by the reconsim program built with the render layer)
+--   tibpost_pre_moments.png/.pdf, tibpost_post_moments.png/.pdf  (Figure 4.23: the
+--       plantarflexion (ankle_pf) and dorsiflexion (ankle_df) moments and TIBPOST's
+--       own versus ankle angle, post with the pre curves dashed; render layer only;
+--       docs/plots.md)
 local rs = require("reconsim")
 local out = arg[1] or "out"
 
@@ -87,8 +91,24 @@ local function picture(tag)
             width = 1200, height = 900, highlight = {"TIBPOST"}}
 end
 
+-- Figure 4.23's display: the pre- and post-operative moments versus ankle angle.
+local pre_plot
+local function plot(tag)
+  if not rs.plot then return end  -- a build without the render layer
+  neutral()
+  local p = rs.plot{model = m, coord = "ankle_angle", from = -40, to = 30, points = 71,
+                    groups = {"ankle_pf", "ankle_df"}, muscles = {"TIBPOST"},
+                    width = 900, height = 600,
+                    title = "ankle moments, " .. tag .. "-operative",
+                    compare = pre_plot, compare_label = pre_plot and "pre" or nil,
+                    files = {out .. "/tibpost_" .. tag .. "_moments.png",
+                             out .. "/tibpost_" .. tag .. "_moments.pdf"}}
+  pre_plot = pre_plot or p
+end
+
 local summary = {pre = curves("pre")}
 picture("pre")
+plot("pre")
 for _, mu in ipairs({"SOL", "MEDGAS", "LATGAS"}) do m:lengthen_tendon(mu, 0.01) end
 neutral()
 local length_pre = m:muscle("TIBPOST"):length()
@@ -104,6 +124,7 @@ if shortening > 0 then m:shorten_tendon("TIBPOST", shortening) end
 summary.tibpost_tendon_shortening_m = shortening
 summary.post = curves("post")
 picture("post")
+plot("post")
 summary.tibpost_path = {
   {segment = "tibia", point = {-0.0094, -0.1348, 0.0019}},
   {segment = "tibia", point = {0.0300, -0.3950, -0.0050}},

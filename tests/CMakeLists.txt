@@ -24,6 +24,9 @@ reconsim_add_test_suite(engine reconsim_io)
 reconsim_add_test_suite(script reconsim_script)
 reconsim_add_test_suite(surgery reconsim_surgery reconsim_io)
 
+# The plot maker's curves (core) and, with the render layer, its charts and files.
+add_subdirectory(plot)
+
 # The VTK layers: each folder's suites are defined in its own CMakeLists.txt.
 if(RECONSIM_BUILD_RENDER)
   add_subdirectory(geometry)
@@ -61,10 +64,17 @@ if(TARGET reconsim)
       endif()
       set(labels "lua;rendering")
     endif()
+    if(name MATCHES "^render_plot")
+      set(labels "${labels};plot")
+    endif()
     set(out ${CMAKE_CURRENT_BINARY_DIR}/lua_out/${name})
     add_test(NAME lua.${name} COMMAND reconsim run ${script} --out ${out} -- ${out})
     set_tests_properties(lua.${name} PROPERTIES LABELS "${labels}")
   endforeach()
+  # Plots are drawn without a display of their own: the program starts its Xvfb.
+  if(TEST lua.render_plot)
+    set_tests_properties(lua.render_plot PROPERTIES ENVIRONMENT "DISPLAY=")
+  endif()
 endif()
 
 # Benchmarks run once, briefly, so that they keep working; their figures are read

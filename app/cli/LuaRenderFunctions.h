@@ -1,10 +1,122 @@
-// The render layer's Lua functions (rs.render, rs.animate; docs/lua-api.md),
-// registered with core/script's extension point by the program that links both.
+// The render layer's Lua functions (rs.render, rs.animate; docs/lua-api.md, and
+// rs.plot, rs.plot_data; docs/plots.md), registered with core/script's extension
+// point by the program that links both.
 #pragma once
+
+#include <lauxlib.h>
+#include <lua.h>
+
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "script/LuaExtensions.h"
 
 namespace reconsim {
 
-// Call once before running scripts.
+// Call once before running scripts (adds the plot functions too).
 void add_render_lua_functions();
+
+// Starts one private X server for the rest of the run when DISPLAY is unset.
+void ensure_render_display();
+
+// The keys of an argument table, checked: a misspelt key is an error, not a
+// silently ignored option.
+class LuaArgumentTable {
+ public:
+  LuaArgumentTable(lua_State* L, const char* function, std::set<std::string> known)
+      : L_(L), function_(function) {
+    luaL_checktype(L, 1, LUA_TTABLE);
+    lua_pushnil(L);
+    while (lua_next(L, 1) != 0) {
+      lua_pop(L, 1);
+      if (lua_type(L, -1) != LUA_TSTRING || !known.count(lua_tostring(L, -1))) {
+        const std::string key = luaL_tolstring(L, -1, nullptr);
+        lua_pop(L, 1);
+        std::string list;
+        for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+        throw std::invalid_argument(std::string(function) + ": unknown option '" + key +
+                                    "' (known: " + list + ")");
+      }
+    }
+  }
+
+  bool has(const char* key) const {
+    const bool present = lua_getfield(L_, 1, key) != LUA_TNIL;
+    lua_pop(L_, 1);
+    return present;
+  }
+  std::string string(const char* key, const std::string& fallback) const {
+    if (!has(key)) return fallback;
+    lua_getfield(L_, 1, key);
+    if (lua_type(L_, -1) != LUA_TSTRING) fail(key, "a string");
+    std::string value = lua_tostring(L_, -1);
+    lua_pop(L_, 1);
+    return value;
+  }
+  double number(const char* key, double fallback) const {
+    if (!has(key)) return fallback;
+    lua_getfield(L_, 1, key);
+    if (lua_type(L_, -1) != LUA_TNUMBER) fail(key, "a number");
+    const double value = lua_tonumber(L_, -1);
+    lua_pop(L_, 1);
+    return value;
+  }
+  int integer(const char* key, int fallback) const {
+    if (!has(key)) return fallback;
+    lua_getfield(L_, 1, key);
+    if (!lua_isinteger(L_, -1)) fail(key, "an integer");
+    const lua_Integer value = lua_tointeger(L_, -1);
+    lua_pop(L_, 1);
+    if (value < -(1 << 30) || value > (1 << 30)) fail(key, "a reasonable integer");
+    return static_cast<int>(value);
+  }
+  bool boolean(const char* key, bool fallback) const {
+    if (!has(key)) return fallback;
+    lua_getfield(L_, 1, key);
+    if (lua_type(L_, -1) != LUA_TBOOLEAN) fail(key, "true or false");
+    const bool value = lua_toboolean(L_, -1);
+    lua_pop(L_, 1);
+    return value;
+  }
+  std::vector<std::string> strings(const char* key) const {
+    std::vector<std::string> items;
+    if (!has(key)) return items;
+    lua_getfield(L_, 1, key);
+    if (lua_type(L_, -1) == LUA_TSTRING) {  // one name alone
+      items.emplace_back(lua_tostring(L_, -1));
+    } else if (lua_type(L_, -1) == LUA_TTABLE) {
+      const lua_Integer n = luaL_len(L_, -1);
+      for (lua_Integer i = 1; i <= n; ++i) {
+        lua_geti(L_, -1, i);
+        if (lua_type(L_, -1) != LUA_TSTRING) fail(key, "a list of names");
+        items.emplace_back(lua_tostring(L_, -1));
+        lua_pop(L_, 1);
+      }
+    } else {
+      fail(key, "a name or a list of names");
+    }
+    lua_pop(L_, 1);
+    return items;
+  }
+  LuaModelView model() const {
+    if (lua_getfield(L_, 1, "model") == LUA_TNIL) {
+      lua_pop(L_, 1);
+      throw std::invalid_argument(function_ + ": needs model = a model (rs.load_default())");
+    }
+    LuaModelView view = check_lua_model(L_, lua_gettop(L_));
+    lua_pop(L_, 1);
+    return view;
+  }
+
+ private:
+  [[noreturn]] void fail(const char* key, const char* what) const {
+    throw std::invalid_argument(function_ + ": " + key + " must be " + what);
+  }
+
+  lua_State* L_;
+  std::string function_;
+};
 
 }  // namespace reconsim
