@@ -13,6 +13,7 @@ void prepare(const Model& model, State& state) {
   const std::size_t n = model.muscles.size();
   if (state.muscles.size() != n) state.muscles.resize(n);
   if (state.moment_arms.size() != n * state.q.size()) state.moment_arms.resize(n * state.q.size());
+  if (state.equilibrium_guesses.size() != n) state.equilibrium_guesses.resize(n);
 }
 
 void solve_muscle(const Model& model, int m, State& state) {
@@ -26,7 +27,10 @@ void solve_muscle(const Model& model, int m, State& state) {
     state.muscles[m] = cut;
     return;
   }
-  state.muscles[m] = solve_isometric(MuscleTendonParameters::of(model, m), length);
+  const MuscleTendonParameters parameters = MuscleTendonParameters::of(model, m);
+  EquilibriumGuess& guess = state.equilibrium_guesses[m];
+  if (!guess.built_for(parameters)) guess.reset(parameters);
+  state.muscles[m] = solve_isometric(parameters, length, &guess);
 }
 
 }  // namespace

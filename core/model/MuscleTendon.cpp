@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace reconsim {
 
@@ -73,8 +74,9 @@ struct Fibers {
 
 class Solver {
  public:
-  Solver(const MuscleTendonParameters& p, double lmt)
+  Solver(const MuscleTendonParameters& p, double lmt, EquilibriumGuess* guess)
       : p_(p),
+        table_(guess),
         lmt_(lmt),
         // Many muscles have no pennation: no sin() for them.
         width_(p.pennation_angle != 0 ? p.optimal_fiber_length * std::sin(p.pennation_angle)
@@ -143,15 +145,29 @@ class Solver {
     const double high = std::sqrt((lmt_ - ls) * (lmt_ - ls) + width_ * width_);
     if (!p_.tendon_force_length) return result(fibers(high), false, 0);  // a rigid tendon
 
+    EquilibriumGuess::Start start;
+    const bool tabled = table_ && table_->start_at(p_, lmt_, start);
+    if (tabled) {
+      active_hint_ = start.slack_pieces[0];
+      passive_hint_ = start.slack_pieces[1];
+    }
     const Fibers f_high = fibers_at_tendon_slack(high);
     if (f_high.residual >= 0) return result(f_high, false, 0);  // no fiber force at slack
 
     // The guess: the tendon stretched by the force the fibers would pull with a
     // rigid tendon, on a tendon that reaches F0M at 3.3% strain (Zajac's generic
     // tendon, Appendix A's curve).
-    const double rigid_force = (f_high.active + f_high.passive) * f_high.cos_alpha;
-    const double guess_projected = std::max(lmt_ - ls * (1.0 + 0.033 * rigid_force), 0.0);
-    const double guess = std::sqrt(guess_projected * guess_projected + width_ * width_);
+    double guess = -1.0;
+    if (tabled) {
+      guess = start.fiber_length;
+      active_hint_ = start.pieces[0];
+      passive_hint_ = start.pieces[1];
+      tendon_hint_ = start.pieces[2];
+    } else {
+      const double rigid_force = (f_high.active + f_high.passive) * f_high.cos_alpha;
+      const double guess_projected = std::max(lmt_ - ls * (1.0 + 0.033 * rigid_force), 0.0);
+      guess = std::sqrt(guess_projected * guess_projected + width_ * width_);
+    }
 
     // Normally the tendon pulls even at full pennation, so residual(low) > 0 and
     // [low, high] brackets the root. Checking that costs a curve look-up (all
@@ -279,6 +295,7 @@ class Solver {
   }
 
   const MuscleTendonParameters& p_;
+  EquilibriumGuess* table_;
   double lmt_;
   double width_;
   double a_;
@@ -291,8 +308,79 @@ class Solver {
 }  // namespace
 
 MuscleTendonEquilibrium solve_isometric(const MuscleTendonParameters& parameters,
-                                        double muscle_tendon_length) {
-  return Solver(parameters, muscle_tendon_length).solve();
+                                        double muscle_tendon_length,
+                                        EquilibriumGuess* guess) {
+  return Solver(parameters, muscle_tendon_length, guess).solve();
+}
+
+void EquilibriumGuess::reset(const MuscleTendonParameters& p) {
+  l0_ = p.optimal_fiber_length;
+  ls_ = p.tendon_slack_length;
+  alpha0_ = p.pennation_angle;
+  activation_ = p.activation;
+  curves_[0] = p.tendon_force_length;
+  curves_[1] = p.active_force_length;
+  curves_[2] = p.passive_force_length;
+  step_ = kSpan * l0_ / (kNodes - 1);
+  inverse_step_ = step_ > 0 ? 1.0 / step_ : 0.0;
+  solved_ = 0;
+}
+
+void EquilibriumGuess::build(const MuscleTendonParameters& p) {
+  reset(p);
+  for (int i = 0; i < kNodes; ++i) solve_sample(p, i);
+}
+
+void EquilibriumGuess::solve_sample(const MuscleTendonParameters& p, int i) {
+  static_assert(kNodes <= 64, "one bit per sample");
+  const double lmt = ls_ + i * step_;
+  const MuscleTendonEquilibrium e = solve_isometric(p, lmt);
+  fiber_[i] = e.fiber_length;
+  // The slope from the implicit function theorem on the residual r(lM, lMT) = 0:
+  // dlM/dlMT = -(dr/dlMT) / (dr/dlM), with dr/dlMT = fT'(strain) / lsT. Where the
+  // solver did not iterate (slack, a rigid tendon, fibers that do not pull at
+  // slack) the fibers take up the whole length beyond the tendon's slack length.
+  const double w = l0_ * std::sin(alpha0_);
+  const double slack_fiber = std::sqrt((lmt - ls_) * (lmt - ls_) + w * w);
+  slope_[i] = e.slack ? 0.0 : slack_fiber > 0 ? (lmt - ls_) / slack_fiber : 1.0;
+  if (!e.slack && e.iterations > 0 && p.tendon_force_length) {
+    const Fibers f = Solver(p, lmt, nullptr).fibers(e.fiber_length);
+    double tendon_slope;
+    std::size_t hint = 0;
+    clamped_curve(p.tendon_force_length, e.tendon_strain, tendon_slope, hint);
+    const double slope = -(tendon_slope / ls_) / f.residual_slope;
+    if (std::isfinite(slope)) slope_[i] = slope;
+  }
+  // The curves' pieces there (value_and_derivative leaves the piece it used in
+  // the hint; beyond a curve's ends the hint stays 0).
+  auto piece = [](const ScalarFunction* f, double x) -> std::uint16_t {
+    if (!f) return 0;
+    double slope;
+    std::size_t hint = 0;
+    f->value_and_derivative(x, slope, hint);
+    return static_cast<std::uint16_t>(std::min<std::size_t>(hint, 0xffff));
+  };
+  pieces_[0][i] = piece(p.active_force_length, e.normalized_fiber_length);
+  pieces_[1][i] = piece(p.passive_force_length, e.normalized_fiber_length);
+  pieces_[2][i] = piece(p.tendon_force_length, e.tendon_strain);
+  slack_pieces_[0][i] = piece(p.active_force_length, slack_fiber / l0_);
+  slack_pieces_[1][i] = piece(p.passive_force_length, slack_fiber / l0_);
+  solved_ |= std::uint64_t{1} << i;
+}
+
+bool EquilibriumGuess::start_at(const MuscleTendonParameters& p, double lmt, Start& start) {
+  const double t = (lmt - ls_) * inverse_step_;
+  if (!(t >= 0.0) || !(t < kNodes - 1)) return false;
+  const int i = static_cast<int>(t);
+  if (!(solved_ >> i & 1)) solve_sample(p, i);
+  if (!(solved_ >> (i + 1) & 1)) solve_sample(p, i + 1);
+  const double u = t - i, u2 = u * u, u3 = u2 * u;
+  start.fiber_length = (2 * u3 - 3 * u2 + 1) * fiber_[i] + (u3 - 2 * u2 + u) * step_ * slope_[i] +
+                       (-2 * u3 + 3 * u2) * fiber_[i + 1] + (u3 - u2) * step_ * slope_[i + 1];
+  const int nearest = u < 0.5 ? i : i + 1;
+  for (int c = 0; c < 3; ++c) start.pieces[c] = pieces_[c][nearest];
+  for (int c = 0; c < 2; ++c) start.slack_pieces[c] = slack_pieces_[c][nearest];
+  return true;
 }
 
 }  // namespace reconsim

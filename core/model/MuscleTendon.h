@@ -2,7 +2,9 @@
 // (Zajac 1989): fibers at a pennation angle in series with an elastic tendon.
 #pragma once
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 
 #include "model/Model.h"
 
@@ -42,11 +44,67 @@ struct MuscleTendonEquilibrium {
   double passive_tendon_force() const { return passive_fiber_force * std::cos(pennation_angle); }
 };
 
+// Where the solver starts: the equilibrium fiber length sampled over the
+// muscle-tendon length for one muscle's parameters, interpolated by cubic Hermite
+// pieces (slopes from the implicit function theorem). It only moves the start of
+// the Newton steps: from it about one step reaches the tolerance instead of about
+// two and a half from the generic guess (issue 3's speed target). The samples are
+// solved when first needed, each on its own (so the table's numbers do not depend
+// on the order of use), and kept in the State per muscle: fixed size, so filling
+// it allocates nothing; a sweep solves only the few samples its lengths reach.
+class EquilibriumGuess {
+ public:
+  // Whether reset() was last called with these parameters (the same numbers and
+  // curves; the peak force only scales forces and is not part of it).
+  bool built_for(const MuscleTendonParameters& p) const {
+    return p.optimal_fiber_length == l0_ && p.tendon_slack_length == ls_ &&
+           p.pennation_angle == alpha0_ && p.activation == activation_ &&
+           p.tendon_force_length == curves_[0] && p.active_force_length == curves_[1] &&
+           p.passive_force_length == curves_[2];
+  }
+  // Forgets the samples and keeps the parameters they will be solved for.
+  void reset(const MuscleTendonParameters& p);
+  // reset(), then every sample solved.
+  void build(const MuscleTendonParameters& p);
+
+  // The start at muscle-tendon length `lmt` for parameters `p` (those of reset()):
+  // the fiber length (m), and where to start looking in the curves (the pieces of
+  // the active, passive and tendon curves at the nearest sample's equilibrium, and
+  // of the active and passive curves with the tendon just slack). False outside
+  // the sampled span (the solver then uses its generic guess).
+  struct Start {
+    double fiber_length = 0.0;
+    std::size_t pieces[3] = {0, 0, 0};
+    std::size_t slack_pieces[2] = {0, 0};
+  };
+  bool start_at(const MuscleTendonParameters& p, double lmt, Start& start);
+
+ private:
+  void solve_sample(const MuscleTendonParameters& p, int i);
+
+  // Muscle-tendon lengths from lsT to lsT + kSpan l0M: beyond every length a
+  // muscle of the 1990 model reaches (their fibers stay under 2 l0M).
+  static constexpr int kNodes = 49;
+  static constexpr double kSpan = 3.0;
+  double l0_ = 0.0, ls_ = 0.0, alpha0_ = 0.0, activation_ = -1.0;
+  const ScalarFunction* curves_[3] = {nullptr, nullptr, nullptr};
+  double step_ = 0.0, inverse_step_ = 0.0;  // metres of lMT between samples
+  std::uint64_t solved_ = 0;                // bit i: sample i is solved
+  std::array<double, kNodes> fiber_{};      // equilibrium fiber length at each sample, m
+  std::array<double, kNodes> slope_{};      // d(lM)/d(lMT) there
+  std::array<std::uint16_t, kNodes> pieces_[3]{};        // active, passive, tendon
+  std::array<std::uint16_t, kNodes> slack_pieces_[2]{};  // active, passive
+};
+
 // Solves FT = FM cos(alpha) with lMT = lT + lM cos(alpha) and lM sin(alpha) =
 // l0M sin(alpha0) (constant thickness). Newton steps on the curves' slopes, as the
 // dissertation does, kept inside a bracket that always holds the root, so the
 // answer is always finite. Allocates nothing.
+// `guess`, when given, must be reset for `parameters` (its samples are solved as
+// needed); it changes where the solver starts, and so the last digits of the
+// answer (within the tolerance, 1e-10 F0M).
 MuscleTendonEquilibrium solve_isometric(const MuscleTendonParameters& parameters,
-                                        double muscle_tendon_length);
+                                        double muscle_tendon_length,
+                                        EquilibriumGuess* guess = nullptr);
 
 }  // namespace reconsim

@@ -90,6 +90,9 @@ class State {
   // its moment arms about every coordinate ([muscle * coordinate count + coordinate]).
   std::vector<MuscleTendonEquilibrium> muscles;
   std::vector<double> moment_arms;
+  // Where each muscle's equilibrium solver starts, built for its parameters on the
+  // first evaluation (and again after they change).
+  std::vector<EquilibriumGuess> equilibrium_guesses;
 
   double moment_arm(int muscle, int coordinate) const {
     return moment_arms[static_cast<std::size_t>(muscle) * q.size() + coordinate];

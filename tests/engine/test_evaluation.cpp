@@ -188,8 +188,12 @@ TEST(Evaluation, ThePartsOfAnEvaluationAreTheEnginesFunctions) {
     ASSERT_EQ(state.muscles.size(), model.muscles.size());
     ASSERT_EQ(state.moment_arms.size(), model.muscles.size() * model.coordinates.size());
     for (int m = 0; m < static_cast<int>(model.muscles.size()); ++m) {
-      const MuscleTendonEquilibrium expected = solve_isometric(
-          MuscleTendonParameters::of(model, m), muscle_tendon_length(model, m, state));
+      // The solver started where evaluate_pose starts it: from the muscle's guess.
+      const MuscleTendonParameters parameters = MuscleTendonParameters::of(model, m);
+      EquilibriumGuess guess;  // filled as it is used, from any order the same
+      guess.reset(parameters);
+      const MuscleTendonEquilibrium expected =
+          solve_isometric(parameters, muscle_tendon_length(model, m, state), &guess);
       EXPECT_TRUE(same_equilibrium(state.muscles[m], expected)) << model.muscles[m].name;
       moment_arms(model, m, state, arms.data());
       for (int c = 0; c < n; ++c) EXPECT_EQ(state.moment_arm(m, c), arms[c]);

@@ -441,7 +441,7 @@ TEST(MuscleTendon, ZeroMaxForceGivesNoForceAndFiniteLengths) {
 
 TEST(MuscleTendon, AStifferTendonStretchesLess) {
   // SOLSTIF is the soleus with a tendon 100 times stiffer (Appendix A).
-  const Model& model = lower_limb();
+  const Model& model = test::lower_limb();
   const MuscleTendonParameters sol = MuscleTendonParameters::of(model, test::muscle("SOL"));
   const MuscleTendonParameters stiff = MuscleTendonParameters::of(model, test::muscle("SOLSTIF"));
   ASSERT_NE(stiff.tendon_force_length, sol.tendon_force_length);
@@ -451,6 +451,103 @@ TEST(MuscleTendon, AStifferTendonStretchesLess) {
   ASSERT_GT(a.tendon_force, 0.1 * sol.max_force);
   EXPECT_LT(b.tendon_stretch, a.tendon_stretch);
   EXPECT_GT(b.tendon_stretch, 0.0);
+}
+
+}  // namespace
+}  // namespace reconsim
+
+// The solver's start from a muscle's sampled equilibria (EquilibriumGuess): the
+// same equilibrium, found in fewer steps, from any length and any table.
+namespace reconsim {
+namespace {
+
+TEST(EquilibriumGuess, StartingFromTheGuessGivesAnEquilibriumInFewerSteps) {
+  const Model& model = test::lower_limb();
+  GridStatistics with, without;
+  for (int m = 0; m < static_cast<int>(model.muscles.size()); ++m) {
+    const MuscleTendonParameters p = MuscleTendonParameters::of(model, m);
+    EquilibriumGuess guess;
+    guess.build(p);
+    ASSERT_TRUE(guess.built_for(p));
+    const double shortest = 0.5 * p.tendon_slack_length;
+    const double longest = p.tendon_slack_length + 3.5 * p.optimal_fiber_length;
+    for (int i = 0; i <= 300; ++i) {
+      // Lengths between the table's samples, not on them.
+      const double lmt = shortest + (longest - shortest) * (i + 0.37) / 300;
+      const MuscleTendonEquilibrium e = solve_isometric(p, lmt, &guess);
+      const MuscleTendonEquilibrium plain = solve_isometric(p, lmt);
+      ++with.solves;
+      ++without.solves;
+      with.iterations += e.iterations;
+      without.iterations += plain.iterations;
+      if (with.failures < 20 &&
+          !check_equilibrium(p, lmt, e, model.muscles[m].name + " lMT=" + sci(lmt))) {
+        ++with.failures;
+      }
+      // The same root: forces agree to the solver's tolerance.
+      EXPECT_NEAR(e.tendon_force, plain.tendon_force, 1e-9 * p.max_force + 1e-12)
+          << model.muscles[m].name << " lMT=" << sci(lmt);
+    }
+  }
+  EXPECT_EQ(with.failures, 0);
+  // Fewer Newton steps on average: the point of the table.
+  EXPECT_LT(with.iterations, 0.7 * without.iterations)
+      << with.iterations << " vs " << without.iterations;
+}
+
+TEST(EquilibriumGuess, AGuessForOtherParametersIsOnlyAWorseStart) {
+  // A table built for one muscle used for another (what a stale table would be)
+  // still ends in that muscle's equilibrium.
+  const Model& model = test::lower_limb();
+  const MuscleTendonParameters sol = MuscleTendonParameters::of(model, test::muscle("SOL"));
+  const MuscleTendonParameters rf = MuscleTendonParameters::of(model, test::muscle("RF"));
+  EquilibriumGuess wrong;
+  wrong.build(rf);
+  EXPECT_FALSE(wrong.built_for(sol));
+  int failures = 0;
+  for (int i = 0; i <= 200; ++i) {
+    const double lmt = sol.tendon_slack_length + 2.0 * sol.optimal_fiber_length * i / 200;
+    const MuscleTendonEquilibrium e = solve_isometric(sol, lmt, &wrong);
+    if (failures < 10 && !check_equilibrium(sol, lmt, e, "SOL lMT=" + sci(lmt))) ++failures;
+  }
+  EXPECT_EQ(failures, 0);
+}
+
+TEST(EquilibriumGuess, ATableKnowsTheParametersItWasBuiltFor) {
+  MuscleTendonParameters p = MuscleTendonParameters::of(test::lower_limb(), test::muscle("SOL"));
+  EquilibriumGuess guess;
+  EXPECT_FALSE(guess.built_for(p));
+  guess.build(p);
+  EXPECT_TRUE(guess.built_for(p));
+  for (auto change : {+[](MuscleTendonParameters& q) { q.tendon_slack_length *= 1.01; },
+                      +[](MuscleTendonParameters& q) { q.optimal_fiber_length *= 1.01; },
+                      +[](MuscleTendonParameters& q) { q.pennation_angle += 0.01; },
+                      +[](MuscleTendonParameters& q) { q.activation = 0.5; },
+                      +[](MuscleTendonParameters& q) { q.passive_force_length = nullptr; }}) {
+    MuscleTendonParameters changed = p;
+    change(changed);
+    EXPECT_FALSE(guess.built_for(changed));
+  }
+  // The peak force only scales the forces: the same table serves.
+  MuscleTendonParameters stronger = p;
+  stronger.max_force *= 2;
+  EXPECT_TRUE(guess.built_for(stronger));
+}
+
+TEST(EquilibriumGuess, AStateRebuildsAMusclesGuessWhenItsParametersChange) {
+  // The state's table follows the model: after a tendon change, the evaluation
+  // equals that of a fresh state on the changed model, bit for bit.
+  Model model = test::lower_limb();
+  State kept(model);
+  evaluate_pose(model, kept);
+  const int sol = test::muscle("SOL");
+  model.muscles[sol].parameter(MuscleParameter::TendonSlackLength) =
+      model.parameter(sol, MuscleParameter::TendonSlackLength) + 0.01;
+  evaluate_pose(model, kept);
+  State fresh(model);
+  evaluate_pose(model, fresh);
+  EXPECT_EQ(kept.muscles[sol].tendon_force, fresh.muscles[sol].tendon_force);
+  EXPECT_EQ(kept.muscles[sol].fiber_length, fresh.muscles[sol].fiber_length);
 }
 
 }  // namespace
