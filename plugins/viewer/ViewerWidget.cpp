@@ -2,8 +2,12 @@
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkActor.h>
+#include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkHandleWidget.h>
 #include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkPointHandleRepresentation3D.h>
+#include <vtkProperty.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
@@ -35,6 +39,7 @@ constexpr int kClickSlop = 3;            // pixels a click may move and stay a c
 constexpr double kKeyStepDegrees = 1.0;  // per key timer tick
 constexpr double kKeyStepMetres = 0.001;
 constexpr int kKeyTickMs = 30;
+constexpr double kHandlePixels = 28.0;  // the handle's cursor, across
 
 double distanceToSegment(const QPointF& p, const QPointF& a, const QPointF& b) {
   const QPointF ab = b - a;
@@ -92,6 +97,19 @@ ViewerWidget::ViewerWidget(sdk::ModelSession* session, QWidget* parent)
   view_->installEventFilter(this);
   vtkNew<vtkInteractorStyleTrackballCamera> style;
   window_->GetInteractor()->SetInteractorStyle(style);
+  // The path point handle: a small 3D cursor that moves in the view plane.
+  handleRepresentation_->AllOff();
+  handleRepresentation_->SetHandleSize(kHandlePixels);
+  handleRepresentation_->SetHotSpotSize(1.0);
+  handleRepresentation_->GetProperty()->SetColor(1.0, 0.85, 0.1);
+  handleRepresentation_->GetProperty()->SetLineWidth(2.0);
+  handleRepresentation_->GetSelectedProperty()->SetColor(1.0, 0.4, 0.1);
+  handleRepresentation_->GetSelectedProperty()->SetLineWidth(3.0);
+  handle_->SetInteractor(window_->GetInteractor());
+  handle_->SetRepresentation(handleRepresentation_);
+  handle_->AddObserver(vtkCommand::StartInteractionEvent, this, &ViewerWidget::onHandleStart);
+  handle_->AddObserver(vtkCommand::InteractionEvent, this, &ViewerWidget::onHandleMoved);
+  handle_->AddObserver(vtkCommand::EndInteractionEvent, this, &ViewerWidget::onHandleReleased);
   splitter->addWidget(view_);
   auto* scroll = new QScrollArea(splitter);
   coordinates_ = new CoordinatePanel(session_, scroll);
@@ -143,6 +161,8 @@ ViewerWidget::ViewerWidget(sdk::ModelSession* session, QWidget* parent)
 }
 
 ViewerWidget::~ViewerWidget() {
+  handle_->RemoveAllObservers();
+  handle_->SetEnabled(0);
   if (scene_) window_->RemoveRenderer(scene_->renderer());
 }
 
@@ -159,6 +179,11 @@ void ViewerWidget::onModelChanged(const sdk::ModelChange& change) {
 }
 
 void ViewerWidget::rebuildScene() {
+  // The handle lives in the scene's renderer: off before that goes.
+  handleMuscle_ = handlePoint_ = -1;
+  handleDragging_ = false;
+  handle_->SetEnabled(0);
+  handle_->SetCurrentRenderer(nullptr);
   if (scene_) window_->RemoveRenderer(scene_->renderer());
   scene_.reset();
   coordinates_->rebuild();
@@ -189,7 +214,105 @@ void ViewerWidget::refresh() {
   if (!scene_ || !session_->hasModel()) return;
   scene_->update(session_->model(), session_->state());
   applyVisibility();
+  placeHandle();
   render();
+}
+
+void ViewerWidget::placeHandle() {
+  if (handleDragging_) return;  // the user holds it
+  int m = -1, k = -1;
+  if (scene_ && session_->hasModel()) {
+    m = session_->selectedMuscle();
+    k = session_->selectedPathPoint();
+    const Model& model = session_->model();
+    if (m < 0 || m >= static_cast<int>(model.muscles.size()) || k < 0 ||
+        k >= static_cast<int>(model.muscles[m].points.size())) {
+      m = k = -1;
+    }
+  }
+  handleMuscle_ = m;
+  handlePoint_ = k;
+  if (m < 0) {
+    handle_->SetEnabled(0);
+    return;
+  }
+  const Eigen::Vector3d x =
+      point_in_root(session_->model().muscles[m].points[k], session_->state());
+  double position[3] = {x.x(), x.y(), x.z()};
+  if (handle_->GetCurrentRenderer() != scene_->renderer()) {
+    handle_->SetEnabled(0);
+    handle_->SetCurrentRenderer(scene_->renderer());
+    handleRepresentation_->SetRenderer(scene_->renderer());
+  }
+  handleRepresentation_->SetWorldPosition(position);
+  if (!handle_->GetEnabled()) handle_->SetEnabled(1);
+}
+
+Eigen::Vector3d ViewerWidget::handleInSegment() const {
+  double position[3];
+  handleRepresentation_->GetWorldPosition(position);
+  const PathPoint& p = session_->model().muscles[handleMuscle_].points[handlePoint_];
+  return session_->state().segment_to_root[p.segment].inverse().apply(
+      Eigen::Vector3d(position[0], position[1], position[2]));
+}
+
+bool ViewerWidget::handleOnExistingPoint() const {
+  // An undo may have taken the point away while the handle was held.
+  if (!session_->hasModel() || handleMuscle_ < 0) return false;
+  const Model& model = session_->model();
+  return handleMuscle_ < static_cast<int>(model.muscles.size()) && handlePoint_ >= 0 &&
+         handlePoint_ < static_cast<int>(model.muscles[handleMuscle_].points.size());
+}
+
+void ViewerWidget::onHandleStart(vtkObject*, unsigned long, void*) {
+  handleDragging_ = handleOnExistingPoint();
+}
+
+void ViewerWidget::onHandleMoved(vtkObject*, unsigned long, void*) {
+  if (!handleDragging_ || !scene_ || !handleOnExistingPoint()) return;
+  // The preview: the scene of a copy of the model with the point where the handle is.
+  Model preview = session_->model();
+  preview.muscles[handleMuscle_].points[handlePoint_].position = handleInSegment();
+  try {
+    const State state = render::evaluated_state(preview, session_->state());
+    scene_->update(preview, state);
+    applyVisibility();
+  } catch (const std::exception& error) {
+    session_->reportProblem(QStringLiteral("viewer"), QString::fromUtf8(error.what()));
+  }
+}
+
+void ViewerWidget::onHandleReleased(vtkObject*, unsigned long, void*) {
+  if (!handleDragging_) return;
+  handleDragging_ = false;
+  if (!handleOnExistingPoint()) return refresh();
+  const Muscle& muscle = session_->model().muscles[handleMuscle_];
+  const Eigen::Vector3d position = handleInSegment();
+  if (position == muscle.points[handlePoint_].position) return refresh();
+  QString error;
+  // The edit's modelChanged refreshes the scene (and puts the handle on the point).
+  if (!session_->apply(MovePathPoint{muscle.name, handlePoint_, position}, &error)) {
+    session_->reportProblem(QStringLiteral("viewer"), error);
+    refresh();
+  }
+}
+
+bool ViewerWidget::handleShown() const {
+  return handleMuscle_ >= 0 && handle_->GetEnabled();
+}
+
+QPointF ViewerWidget::handleScreenPosition() const {
+  if (!handleShown()) return {-1, -1};
+  double position[3];
+  handleRepresentation_->GetWorldPosition(position);
+  vtkRenderer* renderer = scene_->renderer();
+  renderer->SetWorldPoint(position[0], position[1], position[2], 1.0);
+  renderer->WorldToDisplay();
+  double d[3];
+  renderer->GetDisplayPoint(d);
+  const double ratio = view_->devicePixelRatioF();
+  const int* size = window_->GetSize();
+  return {d[0] / ratio, (size[1] - d[1]) / ratio};
 }
 
 void ViewerWidget::render() {

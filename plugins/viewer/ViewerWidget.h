@@ -3,11 +3,14 @@
 // shift-left, zoom with the wheel or right button), a tool bar (camera preset,
 // shaded or wireframe, color mode, muscle groups, screenshot) and the
 // coordinate sliders. A click without a drag picks the nearest muscle or path
-// point on the screen and makes it the session's selection.
+// point on the screen and makes it the session's selection. A selected path point
+// carries a handle (a 3D cursor): dragging it previews the muscle's new path, and
+// letting go applies one MovePathPoint, the position in the point's segment frame.
 #pragma once
 
 #include <vtkNew.h>
 
+#include <Eigen/Core>
 #include <QImage>
 #include <QPoint>
 #include <QSet>
@@ -23,6 +26,9 @@ class QCheckBox;
 class QMenu;
 class QVTKOpenGLNativeWidget;
 class vtkGenericOpenGLRenderWindow;
+class vtkHandleWidget;
+class vtkObject;
+class vtkPointHandleRepresentation3D;
 
 namespace reconsim::render {
 class ModelScene;
@@ -58,6 +64,10 @@ class ViewerWidget : public QWidget {
   // pixels, and makes it the selection; false when nothing is near.
   bool pickAt(const QPoint& position);
   void setGroupVisible(const QString& group, bool visible);
+  // Whether the path point handle is shown (a path point is selected), and where
+  // its centre is drawn in widget coordinates ((-1, -1) when it is not shown).
+  Q_INVOKABLE bool handleShown() const;
+  Q_INVOKABLE QPointF handleScreenPosition() const;
 
  signals:
   void frameRendered();
@@ -75,6 +85,14 @@ class ViewerWidget : public QWidget {
   void rebuildGroupMenu();
   void stepHeldKeys();
   bool handleKey(QKeyEvent* event, bool pressed);
+  // The handle on the selected path point (placed for the session's pose).
+  void placeHandle();
+  // The handle's position as the selected point's position in its segment frame.
+  Eigen::Vector3d handleInSegment() const;
+  bool handleOnExistingPoint() const;
+  void onHandleStart(vtkObject*, unsigned long, void*);
+  void onHandleMoved(vtkObject*, unsigned long, void*);
+  void onHandleReleased(vtkObject*, unsigned long, void*);
 
   sdk::ModelSession* session_;
   QVTKOpenGLNativeWidget* view_;
@@ -92,6 +110,11 @@ class ViewerWidget : public QWidget {
   // Keys held down: coordinate -> direction (+1, -1); stepped by a timer.
   std::map<int, int> held_;
   QTimer keyTimer_;
+  vtkNew<vtkPointHandleRepresentation3D> handleRepresentation_;
+  vtkNew<vtkHandleWidget> handle_;
+  int handleMuscle_ = -1;  // the path point the handle is on (-1: hidden)
+  int handlePoint_ = -1;
+  bool handleDragging_ = false;
 };
 
 }  // namespace reconsim::viewer

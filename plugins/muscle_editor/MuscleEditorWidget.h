@@ -1,0 +1,86 @@
+// The muscle editor (section 3.3): choose a muscle from its group's menu or by
+// picking it in the model viewer (the session's selection), see its path points
+// (segment, x, y, z, range) and edit them: move by typing or by steps, attach to
+// the bone, add, delete, change a point's segment (a tendon transfer), set or
+// clear its range; edit the muscle's parameters; restore it as loaded. Every edit
+// is an operation through the session (undoable, logged).
+//
+// Units at this edge: millimetres for positions and lengths, degrees for angles
+// (pennation, a rotational coordinate's range), newtons for force.
+#pragma once
+
+#include <QString>
+#include <QWidget>
+#include <array>
+#include <vector>
+
+#include "surgery/Operation.h"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QPushButton;
+class QTableWidget;
+
+namespace reconsim::sdk {
+class ModelSession;
+struct ModelChange;
+}  // namespace reconsim::sdk
+
+namespace reconsim::muscle_editor {
+
+class MuscleEditorWidget : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit MuscleEditorWidget(sdk::ModelSession* session, QWidget* parent = nullptr);
+
+  // The muscle shown (index into the model's muscles; -1: none).
+  int currentMuscle() const;
+  Q_INVOKABLE bool selectMuscle(const QString& name);
+  // The selected rows of the point table, in order (0-based point indices).
+  std::vector<int> selectedPoints() const;
+
+ private:
+  void onModelChanged(const sdk::ModelChange& change);
+  void onSessionSelection();
+  void rebuildLists();     // group and muscle menus, coordinates, segments
+  void fillMuscleCombo();  // the muscles of the chosen group
+  void showMuscle();       // the table and fields for the current muscle
+  void showPointFields();  // the current point's fields
+  void onTableSelection();
+  bool apply(const Operation& operation);
+  void showError(const QString& message);
+  int currentPoint() const;
+
+  void commitTypedPosition();
+  void stepSelected(int axis, int direction);
+  void changeSegment(int segment);
+  void addPoint();
+  void deletePoint();
+  void attachToBone();
+  void setRange();
+  void clearRange();
+  void commitParameter(int parameter);
+  void restoreMuscle();
+
+  sdk::ModelSession* session_;
+  QComboBox* groupBox_;
+  QComboBox* muscleBox_;
+  QTableWidget* table_;
+  QComboBox* segmentBox_;
+  std::array<QLineEdit*, 3> positionEdits_{};
+  QDoubleSpinBox* stepSize_;
+  QPushButton* attachButton_;
+  QComboBox* rangeCoordinate_;
+  QLineEdit* rangeMin_;
+  QLineEdit* rangeMax_;
+  QLabel* rangeUnit_;
+  std::array<QLineEdit*, 5> parameterEdits_{};
+  QLabel* message_;
+  int shownMuscle_ = -1;   // the muscle the table shows
+  bool updating_ = false;  // filling widgets: their signals are not the user's
+};
+
+}  // namespace reconsim::muscle_editor
