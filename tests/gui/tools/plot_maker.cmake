@@ -1,0 +1,14 @@
+# The plot maker tool (plugins/plot_maker) in the host.
+reconsim_gui_test(test_gui_plot_maker PlotMakerTest.cpp
+  liveCurveEqualsComputePlot chartIsDrawnInTheTool snapshotSurvivesEdits followsPoseInOneUpdate
+  cursorReadsCurves exportsFiles removedMuscleIsDroppedAndComesBack
+  modelClosedAndReopened)
+add_dependencies(test_gui_plot_maker reconsim_plot_maker)
+
+# With the joint editor (engineer C's plugins/joint_editor): tools that meet only
+# through the session.
+if(TARGET reconsim_joint_editor)
+  reconsim_gui_test(test_gui_tools_together ToolsTogetherTest.cpp
+    kneeSplineDragChangesPlottedMomentArm)
+  add_dependencies(test_gui_tools_together reconsim_plot_maker reconsim_joint_editor)
+endif()
