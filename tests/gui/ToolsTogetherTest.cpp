@@ -9,7 +9,9 @@
 #include <QListWidget>
 #include <QMouseEvent>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSpinBox>
+#include <QTableWidget>
 #include <QUndoStack>
 #include <algorithm>
 #include <cmath>
@@ -21,6 +23,7 @@
 #include "gui/logic/PluginRegistry.h"
 #include "gui/widgets/MainWindow.h"
 #include "model/Units.h"
+#include "surgery/Operation.h"
 #include "plot/PlotData.h"
 
 using namespace reconsim;
@@ -188,6 +191,88 @@ class ToolsTogetherTest : public QObject {
     // Undo in the host: the curve is the one of before, bit for bit.
     document_->undoStack()->undo();
     QVERIFY(sameBits(curves()[0].y, before[0].y));
+  }
+
+  // The three tools of section 3.3 at work on the default model, as the README
+  // shows them (RECONSIM_SCREENSHOT=file.png saves the window there): the knee's
+  // tx spline in the joint editor, RF's path in the muscle editor, and the
+  // plantarflexion and dorsiflexion moments before and after a 1 cm Achilles
+  // tendon lengthening in the plot maker (Figure 4.23's comparison).
+  void threeToolsOnTheDefaultModel() {
+    window_->resize(1600, 1000);
+    bool shown = false;
+    QMetaObject::invokeMethod(jointEditor(), "showFunction", Q_RETURN_ARG(bool, shown),
+                              Q_ARG(int, kTx), Q_ARG(int, 0));
+    QVERIFY(shown);
+    auto* jointScroll = window_->findChild<QScrollArea*>(QStringLiteral("jointEditorScroll"));
+    QVERIFY(jointScroll);
+    QWidget* muscleTool = window_->toolWidget(QStringLiteral("muscle_editor"));
+    QVERIFY(muscleTool);
+    QWidget* muscleEditor = muscleTool->findChild<QWidget*>(QStringLiteral("muscleEditor"));
+    bool selected = false;
+    QMetaObject::invokeMethod(muscleEditor, "selectMuscle", Q_RETURN_ARG(bool, selected),
+                              Q_ARG(QString, QStringLiteral("RF")));
+    QVERIFY(selected);
+    auto* table = muscleEditor->findChild<QTableWidget*>(QStringLiteral("pointTable"));
+    QVERIFY(table);
+    const Model& model = document_->model();
+    QCOMPARE(table->rowCount(),
+             static_cast<int>(model.muscles[model.find_muscle("RF")].points.size()));
+
+    auto* quantity = plotMaker()->findChild<QComboBox*>(QStringLiteral("quantity"));
+    quantity->setCurrentIndex(quantity->findData(QString(to_string(Quantity::Moment))));
+    auto* coordinate = plotMaker()->findChild<QComboBox*>(QStringLiteral("coordinate"));
+    coordinate->setCurrentIndex(coordinate->findText(QStringLiteral("ankle_angle")));
+    plotMaker()->findChild<QDoubleSpinBox*>(QStringLiteral("from"))->setValue(-30.0);
+    plotMaker()->findChild<QDoubleSpinBox*>(QStringLiteral("to"))->setValue(30.0);
+    auto* muscles = plotMaker()->findChild<QListWidget*>(QStringLiteral("muscles"));
+    for (int i = 0; i < muscles->count(); ++i) muscles->item(i)->setCheckState(Qt::Unchecked);
+    auto* groups = plotMaker()->findChild<QListWidget*>(QStringLiteral("groups"));
+    QVERIFY(groups);
+    for (int i = 0; i < groups->count(); ++i) {
+      const QString name = groups->item(i)->text();
+      groups->item(i)->setCheckState(
+          name == QStringLiteral("ankle_pf") || name == QStringLiteral("ankle_df") ? Qt::Checked
+                                                                                  : Qt::Unchecked);
+    }
+    QTest::qWait(50);
+    const std::vector<Curve> before = curves();
+    QCOMPARE(before.size(), std::size_t{2});
+    bool snapped = false;
+    QMetaObject::invokeMethod(plotMaker(), "takeSnapshot", Q_RETURN_ARG(bool, snapped),
+                              Q_ARG(QString, QStringLiteral("before")));
+    QVERIFY(snapped);
+    for (const char* muscle : {"MEDGAS", "LATGAS", "SOL"}) {
+      QString error;
+      QVERIFY2(window_->session()->apply(ChangeTendonLength{muscle, 0.01}, &error),
+               qPrintable(error));
+    }
+    QTest::qWait(100);
+    const std::vector<Curve> after = curves();
+    QCOMPARE(after.size(), std::size_t{4});
+    // The plantarflexors' curve changes; the dorsiflexors' does not.
+    int live = 0;
+    for (const Curve& c : after) {
+      if (c.snapshot) continue;
+      ++live;
+      const auto old = std::find_if(before.begin(), before.end(),
+                                    [&](const Curve& b) { return b.label == c.label; });
+      QVERIFY(old != before.end());
+      QCOMPARE(sameBits(c.y, old->y), !c.label.contains(QStringLiteral("ankle_pf")));
+    }
+    QCOMPARE(live, 2);
+    jointScroll->ensureWidgetVisible(spline());
+
+    // Each tool is on screen, not hidden behind another dock.
+    for (const char* id : {"joint_editor", "muscle_editor", "plot_maker"}) {
+      auto* dock = window_->findChild<QDockWidget*>(QStringLiteral("tool.") + id);
+      QVERIFY2(dock && dock->isVisible() && !dock->visibleRegion().isEmpty(), id);
+    }
+    QTest::qWait(300);
+    const QImage image = window_->grab().toImage();
+    QVERIFY(!image.isNull());
+    const QByteArray path = qgetenv("RECONSIM_SCREENSHOT");
+    if (!path.isEmpty()) QVERIFY(image.save(QString::fromLocal8Bit(path)));
   }
 };
 

@@ -9,6 +9,7 @@ add_dependencies(test_gui_plot_maker reconsim_plot_maker)
 # through the session.
 if(TARGET reconsim_joint_editor)
   reconsim_gui_test(test_gui_tools_together ToolsTogetherTest.cpp
-    kneeSplineDragChangesPlottedMomentArm)
-  add_dependencies(test_gui_tools_together reconsim_plot_maker reconsim_joint_editor)
+    kneeSplineDragChangesPlottedMomentArm threeToolsOnTheDefaultModel)
+  add_dependencies(test_gui_tools_together reconsim_plot_maker reconsim_joint_editor
+                   reconsim_muscle_editor)
 endif()
