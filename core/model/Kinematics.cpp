@@ -195,6 +195,18 @@ void plan_kinematics(const Model& model, State& state) {
   }
 }
 
+void replan_kinematics(const Model& model, State& state) {
+  const std::size_t kept = std::min(state.q.size(), model.coordinates.size());
+  state.q.resize(model.coordinates.size());
+  for (std::size_t i = kept; i < state.q.size(); ++i) {
+    state.q[i] = model.coordinates[i].default_value;
+  }
+  plan_kinematics(model, state);
+  state.joint_frames.clear();
+  update_kinematics(model, state);
+  state.segment_twists.assign(model.segments.size() * model.coordinates.size(), Twist{});
+}
+
 void update_kinematics(const Model& model, State& state) {
   for (std::size_t i = 0; i < state.q.size(); ++i) {
     state.q[i] = model.coordinates[i].clamp(state.q[i]);

@@ -19,6 +19,12 @@ RigidTransform joint_transform(const Model& model, const Joint& joint, const Sta
 // segment cannot be reached or a loop closes.
 void plan_kinematics(const Model& model, State& state);
 
+// Plans the walk again for a model whose segments or joints changed since `state`
+// was made for it (an osteotomy adds a segment and a joint, its undo removes them),
+// keeping the coordinate values (new coordinates at their defaults), then updates
+// the kinematics and sizes the twists. Throws as plan_kinematics() does.
+void replan_kinematics(const Model& model, State& state);
+
 // Fills state.segment_to_root for state.q (clamping clamped coordinates first).
 // Allocates nothing once the state was prepared for the model.
 void update_kinematics(const Model& model, State& state);

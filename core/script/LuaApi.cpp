@@ -416,6 +416,7 @@ const luaL_Reg kModelMethods[] = {
     {"set_coordinate", protect<model_set_coordinate>},
     {"remove_muscle", protect<model_remove_muscle>},
     {"restore_joint", protect<model_restore_joint>},
+    {"osteotomy", protect<model_osteotomy>},
     {"attach_point_to_bone", protect<model_attach_point_to_bone>},
     {"undo", protect<model_undo>},
     {"redo", protect<model_redo>},

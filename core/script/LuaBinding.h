@@ -12,6 +12,7 @@
 
 #include "io/NumberFormat.h"
 #include "model/Evaluation.h"
+#include "model/Kinematics.h"
 #include "model/Units.h"
 #include "script/LuaExtensions.h"
 #include "surgery/SurgerySession.h"
@@ -59,6 +60,9 @@ struct ScriptModel {
     std::vector<double> defaults;
     for (const Coordinate& c : model().coordinates) defaults.push_back(c.default_value);
     change();
+    // An osteotomy (or its undo) changes the segments and joints: the walk the
+    // state planned no longer fits. Planning is cheap, so every edit re-plans.
+    replan_kinematics(model(), state);
     const auto& coordinates = model().coordinates;
     for (std::size_t i = 0; i < coordinates.size() && i < state.q.size(); ++i) {
       if (coordinates[i].default_value != defaults[i]) state.q[i] = coordinates[i].default_value;
@@ -179,6 +183,7 @@ int model_set_joint_axis(lua_State* L);
 int model_set_coordinate(lua_State* L);
 int model_remove_muscle(lua_State* L);
 int model_restore_joint(lua_State* L);
+int model_osteotomy(lua_State* L);
 int model_attach_point_to_bone(lua_State* L);
 int model_undo(lua_State* L);
 int model_redo(lua_State* L);

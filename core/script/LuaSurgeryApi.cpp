@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <initializer_list>
 #include <sstream>
 
 #include "io/ModelWriter.h"
@@ -194,6 +195,91 @@ int model_remove_muscle(lua_State* L) {
 }
 int model_restore_joint(lua_State* L) {
   return apply_and_return(L, RestoreJoint{luaL_checkstring(L, 2)});
+}
+
+// Every key of the table at `table` must be one of `allowed` (a misspelt key would
+// otherwise be silently ignored and the cut made with a default).
+static void check_keys(lua_State* L, int table, std::initializer_list<const char*> allowed,
+                       const char* what) {
+  table = lua_absindex(L, table);
+  lua_pushnil(L);
+  while (lua_next(L, table)) {
+    lua_pop(L, 1);
+    bool known = false;
+    if (lua_type(L, -1) == LUA_TSTRING) {
+      for (const char* key : allowed) known = known || std::string(lua_tostring(L, -1)) == key;
+    }
+    if (!known) {
+      std::string list;
+      for (const char* key : allowed) list += std::string(list.empty() ? "" : ", ") + key;
+      luaL_error(L, "%s: unknown key '%s' (it takes %s)", what, luaL_tolstring(L, -1, nullptr),
+                 list.c_str());
+    }
+  }
+}
+
+// The vector field `key` of the table at `table`, or `fallback` when it is absent.
+static Eigen::Vector3d vector_field(lua_State* L, int table, const char* key,
+                                    const Eigen::Vector3d& fallback, bool required,
+                                    const char* what) {
+  const int type = lua_getfield(L, table, key);
+  Eigen::Vector3d v = fallback;
+  if (type == LUA_TNIL) {
+    if (required) luaL_error(L, "%s needs %s = {x, y, z}", what, key);
+  } else {
+    v = vector3(L, -1, key);
+  }
+  lua_pop(L, 1);
+  return v;
+}
+
+// m:osteotomy{segment =, point =, normal =, moving = "distal" | "proximal",
+//   translate =, rotate = {axis =, angle = DEGREES, pivot =}, name =, joint =}
+int model_osteotomy(lua_State* L) {
+  luaL_checktype(L, 2, LUA_TTABLE);
+  check_keys(L, 2, {"segment", "point", "normal", "moving", "translate", "rotate", "name", "joint"},
+             "osteotomy");
+  Osteotomy op;
+  op.segment = string_field(L, 2, "segment", "osteotomy");
+  op.point = vector_field(L, 2, "point", op.point, true, "osteotomy");
+  op.normal = vector_field(L, 2, "normal", op.normal, true, "osteotomy");
+  op.translation = vector_field(L, 2, "translate", op.translation, false, "osteotomy");
+  const int moving = lua_getfield(L, 2, "moving");
+  if (moving != LUA_TNIL) {
+    const std::string side = moving == LUA_TSTRING ? lua_tostring(L, -1) : "";
+    if (side == "distal") {
+      op.moving = Osteotomy::Moving::Distal;
+    } else if (side == "proximal") {
+      op.moving = Osteotomy::Moving::Proximal;
+    } else {
+      luaL_error(L, "osteotomy: moving must be \"distal\" or \"proximal\"");
+    }
+  }
+  lua_pop(L, 1);
+  const int rotate = lua_getfield(L, 2, "rotate");
+  if (rotate == LUA_TTABLE) {
+    const int table = lua_gettop(L);
+    check_keys(L, table, {"axis", "angle", "pivot"}, "osteotomy rotate");
+    op.axis = vector_field(L, table, "axis", op.axis, true, "osteotomy rotate");
+    op.pivot = vector_field(L, table, "pivot", op.pivot, false, "osteotomy rotate");
+    if (lua_getfield(L, table, "angle") != LUA_TNUMBER) {
+      luaL_error(L, "osteotomy rotate needs angle = DEGREES");
+    }
+    op.angle = degrees_to_radians(lua_tonumber(L, -1));
+    lua_pop(L, 1);
+  } else if (rotate != LUA_TNIL) {
+    luaL_error(L,
+               "osteotomy: rotate must be a table {axis = {x, y, z}, angle = DEGREES, pivot = "
+               "{x, y, z}}");
+  }
+  lua_pop(L, 1);
+  if (lua_getfield(L, 2, "name") != LUA_TNIL)
+    op.new_segment = string_field(L, 2, "name", "osteotomy");
+  lua_pop(L, 1);
+  if (lua_getfield(L, 2, "joint") != LUA_TNIL)
+    op.new_joint = string_field(L, 2, "joint", "osteotomy");
+  lua_pop(L, 1);
+  return apply_and_return(L, op);
 }
 
 // m:attach_point_to_bone("SOL", 2): the point onto the closest surface point of its

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "model/Units.h"
+#include "surgery/Osteotomy.h"
 
 namespace reconsim {
 
@@ -396,6 +397,7 @@ void validate(const Model& model, const Model& original, const Operation& op) {
           },
           [&](const RemoveMuscle& o) { muscle_index(model, o.muscle); },
           [&](const RestoreJoint& o) { restored_functions(model, original, o.joint); },
+          [&](const Osteotomy& o) { plan_osteotomy(model, o); },
       },
       op);
 }
@@ -428,6 +430,7 @@ ModelPart part_changed_by(const Model& model, const Operation& op) {
           [&](const RestoreJoint& o) {
             return ModelPart{ModelPart::Kind::Kinematics, model.find_joint(o.joint)};
           },
+          [&](const Osteotomy&) { return ModelPart{ModelPart::Kind::Model, -1}; },
           [&](const auto& o) {
             return ModelPart{ModelPart::Kind::Muscle, model.find_muscle(o.muscle)};
           },
@@ -548,6 +551,7 @@ void apply_operation(Model& model, const Model& original, const Operation& op) {
               model.functions[current] = original.functions[loaded];
             }
           },
+          [&](const Osteotomy& o) { apply_osteotomy(model, o, plan_osteotomy(model, o)); },
       },
       op);
 }
@@ -660,6 +664,19 @@ std::string to_lua(const Model& model, const Operation& op) {
           },
           [&](const RemoveMuscle& o) { return "m:remove_muscle(" + quoted(o.muscle) + ")"; },
           [&](const RestoreJoint& o) { return "m:restore_joint(" + quoted(o.joint) + ")"; },
+          [&](const Osteotomy& o) {
+            const bool distal = o.moving == Osteotomy::Moving::Distal;
+            std::string line =
+                "m:osteotomy{segment = " + quoted(o.segment) + ", point = " + lua_vector(o.point) +
+                ", normal = " + lua_vector(o.normal) +
+                ", moving = " + (distal ? "\"distal\"" : "\"proximal\"") +
+                ", translate = " + lua_vector(o.translation) +
+                ", rotate = {axis = " + lua_vector(o.axis) + ", angle = " + lua_degrees(o.angle) +
+                ", pivot = " + lua_vector(o.pivot) + "}";
+            if (!o.new_segment.empty()) line += ", name = " + quoted(o.new_segment);
+            if (!o.new_joint.empty()) line += ", joint = " + quoted(o.new_joint);
+            return line + "}";
+          },
       },
       op);
 }

@@ -193,12 +193,39 @@ struct RestoreJoint {
   std::string joint;
 };
 
+// Cut `segment` with a plane (point and normal in the segment's frame) and move one
+// fragment: it becomes a new segment `new_segment`, attached to the cut segment by a new
+// joint `new_joint` of constants that holds the repositioning
+//   x_segment = R (x_fragment - pivot) + pivot + translation
+// (R: `angle` about `axis` through `pivot`; all in the cut segment's frame, SI: metres,
+// radians). Muscle path points of the cut segment on the moving side of the plane, and the
+// joints whose origin lies on that side, go with the fragment (their numbers unchanged:
+// the fragment's frame is the segment's frame before the move). Distal is the side of
+// the joints that lead away from the model's root (surgery/Osteotomy.h says how sides
+// are decided). New segment and joint are appended.
+// Lua: m:osteotomy{segment = "femur", point = {x, y, z}, normal = {x, y, z},
+//        moving = "distal", translate = {x, y, z},
+//        rotate = {axis = {x, y, z}, angle = 20, pivot = {x, y, z}}, name = "...", joint = "..."}
+//      (angle in degrees)
+struct Osteotomy {
+  std::string segment;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitY();
+  enum class Moving { Distal, Proximal } moving = Moving::Distal;
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitY();
+  double angle = 0.0;
+  Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
+  std::string new_segment;  // default (empty): "<segment>_distal" / "<segment>_proximal"
+  std::string new_joint;    // default (empty): "<new_segment>_osteotomy"
+};
+
 using Operation =
     std::variant<SetMuscleParameter, ChangeTendonLength, ChangeFiberLength, Tenotomy,
                  AddPathPoint, MovePathPoint, DeletePathPoint, SetPointSegment, SetPointRange,
                  ClearPointRange, TendonTransfer, RestoreMuscle, MoveFunctionPoint,
                  AddFunctionPoint, DeleteFunctionPoint, SetJointConstant, SetJointAxis,
-                 SetCoordinate, RemoveMuscle, RestoreJoint>;
+                 SetCoordinate, RemoveMuscle, RestoreJoint, Osteotomy>;
 
 // Throws std::invalid_argument with a message for the user when `op` cannot be
 // applied to `model` (`original` is needed by RestoreMuscle and RestoreJoint).
@@ -208,12 +235,14 @@ void validate(const Model& model, const Model& original, const Operation& op);
 void apply_operation(Model& model, const Model& original, const Operation& op);
 
 // What an operation replaces: the whole muscle, joint, kinematic function or
-// coordinate it edits (by index), or the whole list of muscles when it removes one
-// (operations never add or remove joints, functions or coordinates). Kinematics:
-// all joints and all kinematic functions, replaced as a whole (a RestoreJoint
-// changes a joint and its functions; `index` is that joint).
+// coordinate it edits (by index), or the whole list of muscles when it removes one.
+// Kinematics: all joints and all kinematic functions, replaced as a whole (a
+// RestoreJoint changes a joint and its functions; `index` is that joint). Model: the
+// whole model (an Osteotomy adds a segment and a joint and moves points and joints;
+// `index` is -1). Only Model changes the segments or the number of joints, so a State
+// must be planned again (plan_kinematics) after it.
 struct ModelPart {
-  enum class Kind { Muscle, Joint, Function, Coordinate, MuscleList, Kinematics };
+  enum class Kind { Muscle, Joint, Function, Coordinate, MuscleList, Kinematics, Model };
   Kind kind = Kind::Muscle;
   int index = -1;
 };

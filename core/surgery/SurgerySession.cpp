@@ -21,6 +21,7 @@ void SurgerySession::apply(const Operation& op) {
     case ModelPart::Kind::Kinematics:
       done.before = Kinematics{current_.joints, current_.functions};
       break;
+    case ModelPart::Kind::Model: done.before = current_; break;
   }
   apply_operation(current_, original_, op);
   done_.push_back(std::move(done));
@@ -51,6 +52,9 @@ void SurgerySession::restore(const Done& done) {
       current_.functions = before.functions;
       break;
     }
+    case ModelPart::Kind::Model:
+      current_ = std::get<Model>(done.before);
+      break;
   }
 }
 

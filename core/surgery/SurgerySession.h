@@ -47,7 +47,8 @@ class SurgerySession {
     Operation op;
     ModelPart part;
     // What the edit replaced.
-    std::variant<Muscle, Joint, KinematicFunction, Coordinate, std::vector<Muscle>, Kinematics>
+    std::variant<Muscle, Joint, KinematicFunction, Coordinate, std::vector<Muscle>, Kinematics,
+                 Model>
         before;
   };
 

@@ -24,7 +24,7 @@ class RandomOperations {
   Operation next(const Model& model) {
     const Muscle& muscle = pick(model.muscles);
     const int n = static_cast<int>(muscle.points.size());
-    switch (integer(0, 19)) {
+    switch (integer(0, 20)) {
       case 0: {
         const auto p = static_cast<MuscleParameter>(integer(0, kMuscleParameterCount - 1));
         double v = 0;
@@ -116,6 +116,21 @@ class RandomOperations {
         if (integer(0, 3) == 0) return RemoveMuscle{muscle.name};
         return SetCoordinate{pick(model.coordinates).name, 0.0};
       case 18: return RestoreJoint{pick(model.joints).name};
+      case 19: {
+        // A plane roughly across the segment's long axis (y), so that some cuts are
+        // valid (many are refused: joints on both sides, names taken).
+        Osteotomy o;
+        o.segment = pick(model.segments).name;
+        o.point = {real(-0.05, 0.05), real(-0.45, 0.05), real(-0.05, 0.05)};
+        o.normal = {real(-0.3, 0.3), 1.0, real(-0.3, 0.3)};
+        o.moving = coin() ? Osteotomy::Moving::Distal : Osteotomy::Moving::Proximal;
+        o.translation = point() * 0.05;
+        o.axis = point();
+        o.angle = degrees_to_radians(real(-30, 30));
+        o.pivot = point();
+        if (coin()) o.new_segment = o.segment + "_cut" + std::to_string(integer(0, 2));
+        return o;
+      }
       default:
         return SetJointAxis{pick(model.joints).name, integer(0, 2), point()};
     }

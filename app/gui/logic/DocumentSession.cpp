@@ -10,6 +10,7 @@
 #include "io/ModelReader.h"
 #include "io/ModelWriter.h"
 #include "model/Evaluation.h"
+#include "model/Kinematics.h"
 
 namespace reconsim::gui {
 
@@ -31,6 +32,8 @@ sdk::ModelChange toChange(const ModelPart& part) {
       return {Kind::MuscleList, -1};
     case ModelPart::Kind::Kinematics:
       return {Kind::Kinematics, part.index};
+    case ModelPart::Kind::Model:  // an osteotomy: new segment and joint, points moved
+      return {Kind::Everything, -1};
   }
   return {};
 }
@@ -111,6 +114,10 @@ void DocumentSession::modelEdited(const ModelPart& part) {
       selectedMuscle_ = -1;
       selectedPoint_ = -1;
     }
+  } else if (part.kind == ModelPart::Kind::Model || part.kind == ModelPart::Kind::Kinematics) {
+    // The segments or joints changed (an osteotomy, its undo; a restored joint's
+    // functions may depend on other coordinates): plan the joint walk again.
+    replan_kinematics(m, state_);
   } else if (part.kind == ModelPart::Kind::Coordinate && part.index >= 0) {
     // A SetCoordinate is a recorded pose: undoing it returns the pose as well.
     state_.q[part.index] = m.coordinates[part.index].default_value;
