@@ -33,3 +33,8 @@ if(TARGET reconsim_render)
     VTK::CommonCore VTK::RenderingCore VTK::ViewsContext2D)
   target_compile_definitions(bench_plot PRIVATE RECONSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The Chiari osteotomy sweep of Chapter 6: 539 cut models, 31 abduction angles each.
+add_executable(bench_osteotomy bench_osteotomy.cpp)
+target_link_libraries(bench_osteotomy PRIVATE reconsim_surgery reconsim_io benchmark::benchmark)
+target_compile_definitions(bench_osteotomy PRIVATE RECONSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
