@@ -1,0 +1,49 @@
+#include "OsteotomyAnalysis.h"
+
+#include "model/Evaluation.h"
+#include "surgery/Osteotomy.h"
+
+namespace reconsim::osteotomy {
+
+MovingSide moving_side(const Model& model, const Osteotomy& op) {
+  const OsteotomyPlan plan = plan_osteotomy(model, op);
+  MovingSide side;
+  for (int j : plan.moving_joints) side.joints.push_back(model.joints[j].name);
+  // The same test apply_osteotomy makes: points on the plane stay.
+  const Eigen::Vector3d normal = op.normal.normalized();
+  for (const Muscle& muscle : model.muscles) {
+    int moving = 0;
+    for (const PathPoint& point : muscle.points) {
+      if (point.segment == plan.segment &&
+          normal.dot(point.position - op.point) * plan.moving_side > 0.0) {
+        ++moving;
+      }
+    }
+    side.path_points += moving;
+    if (moving > 0) ++side.muscles;
+  }
+  return side;
+}
+
+OsteotomyEffect osteotomy_effect(const Model& model, const State& current, const Osteotomy& op,
+                                 const std::vector<int>& muscles, int coordinate) {
+  Model cut = model;
+  apply_operation(cut, model, op);  // an Osteotomy does not look at the original
+  // The osteotomy adds a segment and a joint but no coordinate: the same pose.
+  State after(cut);
+  after.q = current.q;
+  evaluate_pose(cut, after);
+
+  OsteotomyEffect effect;
+  if (coordinate >= 0 && coordinate < static_cast<int>(model.coordinates.size())) {
+    effect.moment_before = total_moment(current, muscles, coordinate);
+    effect.moment_after = total_moment(after, muscles, coordinate);
+  }
+  for (int m : muscles) {
+    effect.lengths.push_back(MuscleLengthChange{m, current.muscles[m].muscle_tendon_length,
+                                                after.muscles[m].muscle_tendon_length});
+  }
+  return effect;
+}
+
+}  // namespace reconsim::osteotomy

@@ -1,0 +1,83 @@
+// The osteotomy tool's window: choose the bone (segment), place and orient the
+// cutting plane and reposition the moving fragment by typing, see what moves (the
+// joints and path points on the moving side, or why the plane is refused), a small
+// drawing of the cut, and a live panel of a muscle group's summed moment about a
+// coordinate and each member's length change, before and after, at the current
+// pose. Apply is one undoable Osteotomy operation through the session.
+//
+// Units at this edge: millimetres for points and the translation, degrees for the
+// angle; the plane normal and the rotation axis are directions (any length but zero),
+// all in the cut segment's frame.
+#pragma once
+
+#include <QString>
+#include <QWidget>
+#include <array>
+#include <optional>
+
+#include "surgery/Operation.h"
+
+class QComboBox;
+class QLabel;
+class QLineEdit;
+class QPushButton;
+class QTableWidget;
+
+namespace reconsim::sdk {
+class ModelSession;
+struct ModelChange;
+}  // namespace reconsim::sdk
+
+namespace reconsim::osteotomy {
+
+class OsteotomyPreview;
+
+class OsteotomyWidget : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit OsteotomyWidget(sdk::ModelSession* session, QWidget* parent = nullptr);
+
+  // The operation the fields describe, or nothing (and `error` set) when a field is
+  // not a number or no bone is chosen. Not yet validated against the model.
+  std::optional<Osteotomy> typedOsteotomy(QString* error = nullptr) const;
+
+  // The live panel's numbers (SI), for tests: NaN when the panel shows none.
+  Q_INVOKABLE double momentBefore() const { return momentBefore_; }
+  Q_INVOKABLE double momentAfter() const { return momentAfter_; }
+  // The muscle's length after minus before (m); NaN when the table does not list it.
+  Q_INVOKABLE double lengthChange(const QString& muscle) const;
+
+ private:
+  void onModelChanged(const sdk::ModelChange& change);
+  void rebuildLists();       // segments, groups, coordinates
+  void placeDefaultPlane();  // halfway between the bone's joints, normal along it
+  void refresh();            // plan, preview and panel for the fields
+  void refreshEffect(const Osteotomy& op);
+  void clearEffect();
+  void chooseGroup();
+  void applyOsteotomy();
+
+  sdk::ModelSession* session_;
+  QComboBox* segmentBox_;
+  std::array<QLineEdit*, 3> pointEdits_{};
+  std::array<QLineEdit*, 3> normalEdits_{};
+  QComboBox* movingBox_;
+  QLabel* planLabel_;
+  std::array<QLineEdit*, 3> translationEdits_{};
+  std::array<QLineEdit*, 3> axisEdits_{};
+  QLineEdit* angleEdit_;
+  std::array<QLineEdit*, 3> pivotEdits_{};
+  QPushButton* applyButton_;
+  QLabel* message_;
+  OsteotomyPreview* preview_;
+  QComboBox* groupBox_;
+  QComboBox* coordinateBox_;
+  QLabel* momentLabel_;
+  QTableWidget* lengthTable_;
+  double momentBefore_;
+  double momentAfter_;
+  bool updating_ = false;  // filling widgets: their signals are not the user's
+};
+
+}  // namespace reconsim::osteotomy
