@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "GuiTestMain.h"
+#include "ToolTestSupport.h"
 #include "gui/logic/ActiveSession.h"
 #include "gui/logic/DocumentSession.h"
 #include "gui/logic/PluginRegistry.h"
@@ -22,38 +23,17 @@
 
 using namespace reconsim;
 using namespace reconsim::gui;
+using namespace reconsim::gui::testing;
 
 namespace {
 
 const QString kModel = QStringLiteral(RECONSIM_TEST_MODEL);
-
-// A mouse move with the left button held, sent straight to the widget
-// (QTest::mouseMove only moves the cursor).
-void dragTo(QWidget* widget, const QPoint& to) {
-  QMouseEvent move(QEvent::MouseMove, to, widget->mapToGlobal(to), Qt::NoButton, Qt::LeftButton,
-                   Qt::NoModifier);
-  QApplication::sendEvent(widget, &move);
-}
 
 // Press on `from`, move in a few steps to `to`, release there.
 void drag(QWidget* widget, const QPoint& from, const QPoint& to) {
   QTest::mousePress(widget, Qt::LeftButton, Qt::NoModifier, from);
   for (int i = 1; i <= 4; ++i) dragTo(widget, from + (to - from) * i / 4);
   QTest::mouseRelease(widget, Qt::LeftButton, Qt::NoModifier, to);
-}
-
-QString differences(const Model& a, const Model& b) {
-  QStringList lines;
-  for (const std::string& d : compare_models(a, b)) lines << QString::fromStdString(d);
-  return lines.join('\n');
-}
-
-// Types `text` into a line edit as a user does, and presses Return.
-void type(QLineEdit* edit, const QString& text) {
-  edit->setFocus();
-  edit->selectAll();
-  QTest::keyClicks(edit, text);
-  QTest::keyClick(edit, Qt::Key_Return);
 }
 
 }  // namespace

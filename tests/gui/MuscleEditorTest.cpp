@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "GuiTestMain.h"
+#include "ToolTestSupport.h"
 #include "gui/logic/ActiveSession.h"
 #include "gui/logic/DocumentSession.h"
 #include "gui/logic/PluginRegistry.h"
@@ -28,23 +29,11 @@
 
 using namespace reconsim;
 using namespace reconsim::gui;
+using namespace reconsim::gui::testing;
 
 namespace {
 
 const QString kModel = QStringLiteral(RECONSIM_TEST_MODEL);
-
-QString differences(const Model& a, const Model& b) {
-  QStringList lines;
-  for (const std::string& d : compare_models(a, b)) lines << QString::fromStdString(d);
-  return lines.join('\n');
-}
-
-void type(QLineEdit* edit, const QString& text) {
-  edit->setFocus();
-  edit->selectAll();
-  QTest::keyClicks(edit, text);
-  QTest::keyClick(edit, Qt::Key_Return);
-}
 
 // Millimetres as the user would type them, to the last digit.
 QString millimetres(double metres) {

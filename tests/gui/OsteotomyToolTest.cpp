@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "GuiTestMain.h"
+#include "ToolTestSupport.h"
 #include "gui/logic/DocumentSession.h"
 #include "gui/logic/PluginRegistry.h"
 #include "gui/widgets/MainWindow.h"
@@ -24,24 +25,11 @@
 
 using namespace reconsim;
 using namespace reconsim::gui;
+using namespace reconsim::gui::testing;
 
 namespace {
 
 const QString kModel = QStringLiteral(RECONSIM_TEST_MODEL);
-
-QString differences(const Model& a, const Model& b) {
-  QStringList lines;
-  for (const std::string& d : compare_models(a, b)) lines << QString::fromStdString(d);
-  return lines.join('\n');
-}
-
-// Types `text` into a line edit as a user does, and presses Return.
-void type(QLineEdit* edit, const QString& text) {
-  edit->setFocus();
-  edit->selectAll();
-  QTest::keyClicks(edit, text);
-  QTest::keyClick(edit, Qt::Key_Return);
-}
 
 double matrixDistance(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return (a - b).cwiseAbs().maxCoeff();

@@ -24,6 +24,7 @@
 #include <cstring>
 
 #include "GuiTestMain.h"
+#include "ToolTestSupport.h"
 #include "gui/logic/ActiveSession.h"
 #include "gui/logic/DocumentSession.h"
 #include "gui/logic/PluginRegistry.h"
@@ -34,6 +35,7 @@
 
 using namespace reconsim;
 using namespace reconsim::gui;
+using namespace reconsim::gui::testing;
 
 namespace {
 
@@ -44,12 +46,6 @@ struct Curve {
   std::vector<double> x, y;
   bool snapshot = false;
 };
-
-std::vector<double> toVector(const QVariant& list) {
-  std::vector<double> v;
-  for (const QVariant& value : list.toList()) v.push_back(value.toDouble());
-  return v;
-}
 
 // What the user chooses in the plot maker's menus, and the same as a PlotSpec.
 struct Choice {
@@ -73,14 +69,6 @@ struct Choice {
     return s;
   }
 };
-
-bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (std::memcmp(&a[i], &b[i], sizeof(double)) != 0) return false;
-  }
-  return true;
-}
 
 QByteArray readAll(const QString& path) {
   QFile f(path);

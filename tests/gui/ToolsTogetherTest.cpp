@@ -18,6 +18,7 @@
 #include <cstring>
 
 #include "GuiTestMain.h"
+#include "ToolTestSupport.h"
 #include "gui/logic/ActiveSession.h"
 #include "gui/logic/DocumentSession.h"
 #include "gui/logic/PluginRegistry.h"
@@ -28,6 +29,7 @@
 
 using namespace reconsim;
 using namespace reconsim::gui;
+using namespace reconsim::gui::testing;
 
 namespace {
 
@@ -38,24 +40,6 @@ struct Curve {
   std::vector<double> x, y;
   bool snapshot = false;
 };
-
-std::vector<double> toVector(const QVariant& list) {
-  std::vector<double> v;
-  for (const QVariant& value : list.toList()) v.push_back(value.toDouble());
-  return v;
-}
-
-bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() &&
-         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
-}
-
-// A mouse move with the left button held, sent straight to the widget.
-void dragTo(QWidget* widget, const QPoint& to) {
-  QMouseEvent move(QEvent::MouseMove, to, widget->mapToGlobal(to), Qt::NoButton, Qt::LeftButton,
-                   Qt::NoModifier);
-  QApplication::sendEvent(widget, &move);
-}
 
 }  // namespace
 
