@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "ScriptProcedureTest.h"
 #include "common/TestPaths.h"
 #include "io/ModelReader.h"
 #include "model/Evaluation.h"
@@ -29,12 +30,6 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 Eigen::Vector3d vec(const Json& j) {
   return Eigen::Vector3d(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>());
@@ -88,46 +83,7 @@ Osteotomy chiari(const Json& landmarks, double ang_deg, double dis, double rot_d
 
 const std::vector<std::string> kGluteusMedius = {"GMED1", "GMED2", "GMED3"};
 
-class OsteotomyProcedure : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("reconsim_osteotomy_procedures_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  // Runs scripts/NAME.lua twice; both succeed, write the promised files and the same bytes.
-  void run(const std::string& name, const std::vector<std::string>& promised) {
-    const std::string script = test::source_dir() + "/scripts/" + name + ".lua";
-    ASSERT_TRUE(fs::exists(script)) << script;
-    for (const char* folder : {"out", "again"}) {
-      const fs::path out = dir_ / folder;
-      fs::create_directories(out);
-      ScriptOptions options;
-      options.default_model = test::shipped_model_dir();
-      options.read_dirs = {test::shipped_model_dir()};
-      options.output_dir = out.string();
-      options.arguments = {out.string()};
-      const ScriptResult result = ScriptRunner(options).run_file(script);
-      ASSERT_TRUE(result.ok) << result.error;
-    }
-    for (const auto& file : promised) {
-      EXPECT_TRUE(fs::exists(dir_ / "out" / file)) << file;
-    }
-    for (const auto& entry : fs::recursive_directory_iterator(dir_ / "out")) {
-      if (!entry.is_regular_file()) continue;
-      const fs::path relative = fs::relative(entry.path(), dir_ / "out");
-      EXPECT_EQ(read_text(entry.path()), read_text(dir_ / "again" / relative))
-          << relative << " differs between two runs";
-    }
-  }
-  Json json(const std::string& name) { return Json::parse(read_text(dir_ / "out" / name)); }
-
-  fs::path dir_;
-};
+class OsteotomyProcedure : public test::ScriptProcedureTest {};
 
 TEST_F(OsteotomyProcedure, ChiariSteeperCutLowersGluteusMediusMoment) {
   run("chiari_osteotomy",

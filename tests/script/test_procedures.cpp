@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "ScriptProcedureTest.h"
 #include "common/TestPaths.h"
 #include "surgery/Operation.h"
 #include "io/ModelReader.h"
@@ -29,34 +30,6 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// A CSV as the columns by header name.
-std::map<std::string, std::vector<double>> read_csv(const fs::path& path) {
-  std::map<std::string, std::vector<double>> columns;
-  std::ifstream in(path);
-  std::string line;
-  std::vector<std::string> names;
-  if (std::getline(in, line)) {
-    std::stringstream header(line);
-    std::string name;
-    while (std::getline(header, name, ',')) names.push_back(name);
-  }
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::stringstream row(line);
-    std::string cell;
-    for (std::size_t i = 0; std::getline(row, cell, ',') && i < names.size(); ++i) {
-      columns[names[i]].push_back(std::strtod(cell.c_str(), nullptr));
-    }
-  }
-  return columns;
-}
 
 // The value of a column where x equals `x` (degrees); NaN when there is none.
 double at_x(const std::map<std::string, std::vector<double>>& csv, const std::string& column,
@@ -109,57 +82,7 @@ double muscle_moment_at(const Model& model, const State& state, const std::strin
 
 // --- Running the scripts ------------------------------------------------------
 
-class Procedure : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("reconsim_procedures_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  // Runs scripts/NAME.lua twice (out and again), checks both succeed, that the
-  // promised files exist and that both runs wrote the same bytes.
-  void run(const std::string& name, const std::vector<std::string>& promised) {
-    const std::string script = test::source_dir() + "/scripts/" + name + ".lua";
-    ASSERT_TRUE(fs::exists(script)) << script;
-    for (const char* folder : {"out", "again"}) {
-      const fs::path out = dir_ / folder;
-      fs::create_directories(out);
-      ScriptOptions options;
-      options.default_model = test::shipped_model_dir();
-      options.read_dirs = {test::shipped_model_dir()};
-      options.output_dir = out.string();
-      options.arguments = {out.string()};
-      const ScriptResult result = ScriptRunner(options).run_file(script);
-      ASSERT_TRUE(result.ok) << result.error;
-    }
-    for (const auto& file : promised) {
-      EXPECT_TRUE(fs::exists(dir_ / "out" / file)) << file;
-    }
-    std::vector<std::string> written;
-    for (const auto& entry : fs::recursive_directory_iterator(dir_ / "out")) {
-      if (!entry.is_regular_file()) continue;
-      const fs::path relative = fs::relative(entry.path(), dir_ / "out");
-      written.push_back(relative.string());
-      EXPECT_EQ(read_text(entry.path()), read_text(dir_ / "again" / relative))
-          << relative << " differs between two runs";
-    }
-    std::size_t again = 0;
-    for (const auto& entry : fs::recursive_directory_iterator(dir_ / "again")) {
-      if (entry.is_regular_file()) ++again;
-    }
-    EXPECT_EQ(written.size(), again);
-  }
-  std::map<std::string, std::vector<double>> csv(const std::string& name) {
-    return read_csv(dir_ / "out" / name);
-  }
-  Json json(const std::string& name) { return Json::parse(read_text(dir_ / "out" / name)); }
-
-  fs::path dir_;
-};
+class Procedure : public test::ScriptProcedureTest {};
 
 TEST_F(Procedure, AchillesLengthening) {
   run("achilles_lengthening",
