@@ -23,12 +23,27 @@ struct CoordinateRange {
 
 // A point of a muscle's path, fixed in a segment's frame (metres). A via point with
 // ranges counts only while every range holds (section 3.2.3, "wrapping points").
+// One component of a moving path point's position as a function of a generalized
+// coordinate (OpenSim's MovingPathPoint): position[axis] = function(q[coordinate]).
+struct PointMotion {
+  int function = -1;    // index into Model::functions (x in SI: radians or metres)
+  int coordinate = -1;  // index into Model::coordinates
+  bool operator==(const PointMotion& o) const {
+    return function == o.function && coordinate == o.coordinate;
+  }
+};
+
 struct PathPoint {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   int segment = -1;
   std::vector<CoordinateRange> ranges;
+  // x, y, z: a component with a motion follows it; `position` holds the others (and,
+  // for a moving component, its value at the model's default pose, for display).
+  std::array<std::optional<PointMotion>, 3> moving;
+  bool is_moving() const { return moving[0] || moving[1] || moving[2]; }
   bool operator==(const PathPoint& o) const {
-    return position == o.position && segment == o.segment && ranges == o.ranges;
+    return position == o.position && segment == o.segment && ranges == o.ranges &&
+           moving == o.moving;
   }
 };
 

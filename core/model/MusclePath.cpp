@@ -14,13 +14,28 @@ Eigen::Vector3d point_in_root(const PathPoint& point, const State& state) {
   return state.segment_to_root[point.segment].apply(point.position);
 }
 
+Eigen::Vector3d point_in_segment(const Model& model, const PathPoint& point, const State& state) {
+  if (!point.is_moving()) return point.position;
+  Eigen::Vector3d x = point.position;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (const auto& motion = point.moving[axis]) {
+      x[axis] = model.functions[motion->function].curve.value(state.q[motion->coordinate]);
+    }
+  }
+  return x;
+}
+
+Eigen::Vector3d point_in_root(const Model& model, const PathPoint& point, const State& state) {
+  return state.segment_to_root[point.segment].apply(point_in_segment(model, point, state));
+}
+
 double muscle_tendon_length(const Model& model, int muscle, const State& state) {
   double length = 0.0;
   bool have_previous = false;
   Eigen::Vector3d previous = Eigen::Vector3d::Zero();
   for (const PathPoint& point : model.muscles[muscle].points) {
     if (!is_point_active(point, state)) continue;
-    const Eigen::Vector3d current = point_in_root(point, state);
+    const Eigen::Vector3d current = point_in_root(model, point, state);
     if (have_previous) length += (current - previous).norm();
     previous = current;
     have_previous = true;
@@ -39,6 +54,9 @@ bool muscle_depends_on(const Model& model, int muscle, int coordinate, const Sta
     for (const CoordinateRange& range : point.ranges) {
       if (range.coordinate == coordinate) return true;
     }
+    for (const auto& motion : point.moving) {
+      if (motion && motion->coordinate == coordinate) return true;
+    }
   }
   return coordinate < 64 ? ((coordinates >> coordinate) & 1) != 0 : true;
 }
@@ -46,27 +64,51 @@ bool muscle_depends_on(const Model& model, int muscle, int coordinate, const Sta
 namespace {
 
 // Calls visit(unit direction from a to b, point a, segment a, point b, segment b,
-// length) for each line of the path between consecutive active points.
+// length, path point a, path point b) for each line of the path between
+// consecutive active points.
 template <class Visit>
 void for_each_line(const Model& model, int muscle, const State& state, Visit visit) {
-  bool have_previous = false;
+  const PathPoint* previous_point = nullptr;
   Eigen::Vector3d previous = Eigen::Vector3d::Zero();
-  int previous_segment = -1;
   for (const PathPoint& point : model.muscles[muscle].points) {
     if (!is_point_active(point, state)) continue;
-    const Eigen::Vector3d current = point_in_root(point, state);
-    if (have_previous) {
+    const Eigen::Vector3d current = point_in_root(model, point, state);
+    if (previous_point) {
       const Eigen::Vector3d line = current - previous;
       const double length = line.norm();
       // Coincident points have no direction and add nothing to the length's rate.
       if (length > 0) {
-        visit(line / length, previous, previous_segment, current, point.segment, length);
+        visit(line / length, previous, previous_point->segment, current, point.segment, length,
+              *previous_point, point);
       }
     }
     previous = current;
-    previous_segment = point.segment;
-    have_previous = true;
+    previous_point = &point;
   }
+}
+
+// A moving point's own velocity in the root frame per unit rate of coordinate c
+// (OpenSim's MovingPathPoint): the segment's rotation applied to df/dq along each
+// axis that follows c. Zero for a fixed point.
+Eigen::Vector3d own_velocity(const Model& model, const PathPoint& point, int c,
+                             const State& state) {
+  Eigen::Vector3d local = Eigen::Vector3d::Zero();
+  for (int axis = 0; axis < 3; ++axis) {
+    const auto& motion = point.moving[axis];
+    if (motion && motion->coordinate == c) {
+      local[axis] = model.functions[motion->function].curve.derivative(state.q[c]);
+    }
+  }
+  return state.segment_to_root[point.segment].rotation * local;
+}
+
+// The part of a line's lengthening rate that comes from its moving ends.
+double moving_ends_rate(const Model& model, const Eigen::Vector3d& u, const PathPoint& a,
+                        const PathPoint& b, int c, const State& state) {
+  double rate = 0.0;
+  if (b.is_moving()) rate += u.dot(own_velocity(model, b, c, state));
+  if (a.is_moving()) rate -= u.dot(own_velocity(model, a, c, state));
+  return rate;
 }
 
 // The rate of change of a line's length per unit rate of coordinate c, from the
@@ -88,7 +130,11 @@ double moment_arm(const Model& model, int muscle, int coordinate, const State& s
   double rate = 0.0;  // dL/dq
   for_each_line(model, muscle, state,
                 [&](const Eigen::Vector3d& u, const Eigen::Vector3d& a, int sa,
-                    const Eigen::Vector3d& b, int sb, double) {
+                    const Eigen::Vector3d& b, int sb, double, const PathPoint& pa,
+                    const PathPoint& pb) {
+                  if (pa.is_moving() || pb.is_moving()) {
+                    rate += moving_ends_rate(model, u, pa, pb, coordinate, state);
+                  }
                   if (sa == sb) return;  // a line within one segment keeps its length
                   if (!((state.coordinates_between(sa, sb) >> coordinate) & 1)) return;
                   rate += LineEnds(u, a, b).lengthening_rate(state.twist(sa, coordinate),
@@ -104,8 +150,11 @@ double length_and_moment_arms(const Model& model, int muscle, const State& state
   for_each_line(
       model, muscle, state,
       [&](const Eigen::Vector3d& u, const Eigen::Vector3d& a, int sa, const Eigen::Vector3d& b,
-          int sb, double length) {
+          int sb, double length, const PathPoint& pa, const PathPoint& pb) {
         total += length;
+        if (pa.is_moving() || pb.is_moving()) {
+          for (int c = 0; c < n; ++c) out[c] -= moving_ends_rate(model, u, pa, pb, c, state);
+        }
         if (sa == sb) return;
         // Only the joints between the two segments change this line's
         // length; the others move both ends together.

@@ -12,7 +12,12 @@ namespace reconsim {
 // every one of its ranges must hold (bounds inclusive).
 bool is_point_active(const PathPoint& point, const State& state);
 
+// A path point in its segment's frame at the state's coordinates: its position, with
+// the components of a moving point (PathPoint::moving) from their functions.
+Eigen::Vector3d point_in_segment(const Model& model, const PathPoint& point, const State& state);
 // A path point in the root segment's frame.
+Eigen::Vector3d point_in_root(const Model& model, const PathPoint& point, const State& state);
+// The same for a point known not to move (its fixed position only).
 Eigen::Vector3d point_in_root(const PathPoint& point, const State& state);
 
 // Muscle-tendon length: the summed lengths of the lines joining the active points,

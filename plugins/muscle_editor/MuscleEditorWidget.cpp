@@ -542,7 +542,8 @@ void MuscleEditorWidget::addPoint() {
   if (a < 0) return;
   const State& state = session_->state();
   const Eigen::Vector3d middle =
-      0.5 * (point_in_root(muscle.points[a], state) + point_in_root(muscle.points[b], state));
+      0.5 * (point_in_root(session_->model(), muscle.points[a], state) +
+             point_in_root(session_->model(), muscle.points[b], state));
   const int segment = muscle.points[currentPoint() >= 0 ? currentPoint() : a].segment;
   const Eigen::Vector3d local = state.segment_to_root[segment].inverse().apply(middle);
   if (apply(AddPathPoint{muscle.name, b, model.segments[segment].name, local})) {

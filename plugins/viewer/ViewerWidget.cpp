@@ -237,7 +237,7 @@ void ViewerWidget::placeHandle() {
     return;
   }
   const Eigen::Vector3d x =
-      point_in_root(session_->model().muscles[m].points[k], session_->state());
+      point_in_root(session_->model(), session_->model().muscles[m].points[k], session_->state());
   double position[3] = {x.x(), x.y(), x.z()};
   if (handle_->GetCurrentRenderer() != scene_->renderer()) {
     handle_->SetEnabled(0);
@@ -384,7 +384,7 @@ bool ViewerWidget::pointOnScreen(int muscle, int point, QPointF* where) const {
   if (muscle < 0 || muscle >= static_cast<int>(model.muscles.size())) return false;
   const Muscle& mu = model.muscles[muscle];
   if (point < 0 || point >= static_cast<int>(mu.points.size())) return false;
-  const Eigen::Vector3d x = point_in_root(mu.points[point], session_->state());
+  const Eigen::Vector3d x = point_in_root(model, mu.points[point], session_->state());
   vtkRenderer* renderer = scene_->renderer();
   renderer->SetWorldPoint(x.x(), x.y(), x.z(), 1.0);
   renderer->WorldToDisplay();
