@@ -8,6 +8,7 @@
 #include "cli/Commands.h"
 #ifdef RECONSIM_HAVE_RENDER
 #include "cli/LuaRenderFunctions.h"
+#include "render/OsteotomyBones.h"
 #endif
 #ifdef RECONSIM_HAVE_GUI
 #include "gui/GuiMain.h"
@@ -38,6 +39,8 @@ int main(int argc, char** argv) {
   reconsim::add_sweep_command(app, status);
   reconsim::add_run_command(app, status);
 #ifdef RECONSIM_HAVE_RENDER
+  // Osteotomies cut the bone surfaces too, in scripts and in the host.
+  reconsim::render::install_osteotomy_bone_cutter();
   reconsim::add_render_command(app, status);
   reconsim::add_animate_command(app, status);
   reconsim::add_render_lua_functions();

@@ -53,6 +53,8 @@ LoadedModel load_model(const std::string& path, const std::string& muscle_path,
 
   JointFileResult joints = read_joint_file(loaded.joint_file, options);
   loaded.model = std::move(joints.model);
+  loaded.model.folder =
+      fs::absolute(fs::path(loaded.joint_file).parent_path()).lexically_normal().string();
   loaded.dialect = joints.dialect;
   loaded.warnings = std::move(joints.warnings);
 

@@ -5,6 +5,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "model/Model.h"
 
@@ -17,9 +18,11 @@ void write_muscle_file(const Model& model, std::ostream& out);
 struct SavedFiles {
   std::string joint_file;
   std::string muscle_file;
+  std::vector<std::string> bone_files;  // the made bones written (Model::made_bones)
 };
 
-// Writes DIR/BASE.jnt and DIR/BASE.msl (creating DIR). Each file is written to a
+// Writes DIR/BASE.jnt and DIR/BASE.msl (creating DIR), and each made bone a segment
+// lists (Model::made_bones, an osteotomy's fragments) as a SIMM bone file at DIR/NAME. Each file is written to a
 // temporary name and renamed, so a failed save never destroys an existing file.
 // Refuses (std::runtime_error) to replace existing files unless `overwrite`.
 SavedFiles save_model(const Model& model, const std::string& directory,

@@ -63,6 +63,11 @@ std::vector<BoneMesh> read_segment_bones(const Model& model, int segment,
   const Segment& s = model.segments[segment];
   std::vector<BoneMesh> meshes;
   for (const std::string& bone : s.bone_files) {
+    // An osteotomy's fragments are in the model until it is saved.
+    if (const auto made = model.made_bones.find(bone); made != model.made_bones.end()) {
+      meshes.push_back(*made->second);
+      continue;
+    }
     const std::string path = find_simm_bone_file(folders, bone);
     if (path.empty()) {
       std::string searched;

@@ -3,10 +3,13 @@
 // in State; every evaluation is f(const Model&, State&).
 #pragma once
 
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "model/BoneMesh.h"
 #include "model/Coordinate.h"
 #include "model/Joint.h"
 #include "model/Muscle.h"
@@ -39,6 +42,18 @@ class Model {
   std::optional<Muscle> default_muscle;
   std::vector<Muscle> muscles;
   std::vector<MuscleGroup> groups;
+
+  // Bone surfaces made in this session that are not (yet) files: an osteotomy's two
+  // fragments, keyed by the bone file name their segment lists ("bones/r_femur_cut.asc").
+  // A made bone is used in preference to a file of that name; save_model writes each
+  // beside the joint file, after which the saved model finds them as ordinary bone
+  // files. Shared and immutable, so copying a model (undo, previews) is cheap.
+  std::map<std::string, std::shared_ptr<const BoneMesh>> made_bones;
+
+  // The folder the model's files were read from (load_model sets it; empty for a model
+  // built in code). Relative bone files are found there. Not part of the description:
+  // not written, not compared.
+  std::string folder;
 
   // Look-ups by name; -1 when absent.
   int find_segment(const std::string& name) const;

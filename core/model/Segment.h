@@ -1,17 +1,44 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace reconsim {
 
+// A named point fixed in a segment's frame: an anatomical landmark that procedures
+// place cuts and axes by (the sacroiliac joint, the acetabular roof), or a motion
+// capture marker. SIMM's joint file writes it inside the segment block:
+// `marker NAME x y z [weight] [fixed|hidden|visible]`.
+struct Marker {
+  std::string name;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // in the segment's frame
+  double weight = 1.0;   // SIMM's weight for fitting the model to measured markers
+  bool fixed = false;    // "fixed": not moved when the model is fitted
+  bool hidden = false;   // "hidden": not drawn
+
+  bool operator==(const Marker& other) const {
+    return name == other.name && position == other.position && weight == other.weight &&
+           fixed == other.fixed && hidden == other.hidden;
+  }
+};
+
 // A rigid body: one or more bones sharing a reference frame (section 3.2.1).
 struct Segment {
+  Segment() = default;
+  Segment(std::string segment_name, std::vector<std::string> bones = {},
+          std::vector<Marker> segment_markers = {})
+      : name(std::move(segment_name)),
+        bone_files(std::move(bones)),
+        markers(std::move(segment_markers)) {}
+
   std::string name;
   std::vector<std::string> bone_files;  // as written in the joint file
+  std::vector<Marker> markers;
 
   bool operator==(const Segment& other) const {
-    return name == other.name && bone_files == other.bone_files;
+    return name == other.name && bone_files == other.bone_files && markers == other.markers;
   }
 };
 

@@ -21,6 +21,7 @@
 #include <string>
 
 #include "model/MeshFacts.h"
+#include "render/BoneGeometry.h"
 
 namespace reconsim::render {
 
@@ -127,30 +128,6 @@ struct MessageCatcher {
   }
 };
 
-BoneMesh to_bone_mesh(vtkPolyData* surface) {
-  BoneMesh mesh;
-  vtkPoints* points = surface->GetPoints();
-  const vtkIdType point_count = points ? points->GetNumberOfPoints() : 0;
-  mesh.vertices.reserve(static_cast<std::size_t>(point_count));
-  for (vtkIdType i = 0; i < point_count; ++i) {
-    double xyz[3];
-    points->GetPoint(i, xyz);
-    mesh.vertices.emplace_back(xyz[0], xyz[1], xyz[2]);
-  }
-  vtkCellArray* polygons = surface->GetPolys();
-  mesh.polygons.reserve(static_cast<std::size_t>(polygons->GetNumberOfCells()));
-  vtkNew<vtkIdList> cell;
-  polygons->InitTraversal();
-  while (polygons->GetNextCell(cell)) {
-    std::vector<int> polygon(static_cast<std::size_t>(cell->GetNumberOfIds()));
-    for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k) {
-      polygon[static_cast<std::size_t>(k)] = static_cast<int>(cell->GetId(k));
-    }
-    mesh.polygons.push_back(std::move(polygon));
-  }
-  return mesh;
-}
-
 // The part of `surface` on the side `unit` points to, capped, as triangles whose cap
 // shares the rim's vertices. Throws std::runtime_error when it is not closed.
 BoneMesh clipped_side(vtkPolyData* surface, const Eigen::Vector3d& point,
@@ -210,7 +187,7 @@ BoneMesh clipped_side(vtkPolyData* surface, const Eigen::Vector3d& point,
   unused_points_dropped->SetInputData(only_triangles);
   unused_points_dropped->PointMergingOff();
   unused_points_dropped->Update();
-  BoneMesh fragment = to_bone_mesh(unused_points_dropped->GetOutput());
+  BoneMesh fragment = from_poly_data(unused_points_dropped->GetOutput());
 
   if (auto problem = find_manifold_problem(fragment)) {
     throw std::runtime_error(

@@ -6,6 +6,9 @@
 #include <vtkCommand.h>
 #include <vtkExecutive.h>
 #include <vtkFloatArray.h>
+#include <vtkIdList.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
 #include <vtkOBJReader.h>
 #include <vtkPLYReader.h>
 #include <vtkPointData.h>
@@ -191,6 +194,30 @@ vtkSmartPointer<vtkPolyData> read_cached_geometry(const std::string& path) {
     cache[path] = {size, time, surface};
   }
   return surface;
+}
+
+BoneMesh from_poly_data(vtkPolyData* surface) {
+  BoneMesh mesh;
+  vtkPoints* points = surface->GetPoints();
+  const vtkIdType point_count = points ? points->GetNumberOfPoints() : 0;
+  mesh.vertices.reserve(static_cast<std::size_t>(point_count));
+  for (vtkIdType i = 0; i < point_count; ++i) {
+    double xyz[3];
+    points->GetPoint(i, xyz);
+    mesh.vertices.emplace_back(xyz[0], xyz[1], xyz[2]);
+  }
+  vtkCellArray* polygons = surface->GetPolys();
+  mesh.polygons.reserve(static_cast<std::size_t>(polygons->GetNumberOfCells()));
+  vtkNew<vtkIdList> cell;
+  polygons->InitTraversal();
+  while (polygons->GetNextCell(cell)) {
+    std::vector<int> polygon(static_cast<std::size_t>(cell->GetNumberOfIds()));
+    for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k) {
+      polygon[static_cast<std::size_t>(k)] = static_cast<int>(cell->GetId(k));
+    }
+    mesh.polygons.push_back(std::move(polygon));
+  }
+  return mesh;
 }
 
 }  // namespace reconsim::render

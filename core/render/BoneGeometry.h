@@ -15,6 +15,9 @@ namespace reconsim::render {
 // A BoneMesh as polygons with point normals (computed when the mesh has none).
 vtkSmartPointer<vtkPolyData> to_poly_data(const BoneMesh& mesh);
 
+// The points and polygons of a surface as a BoneMesh (no normals, nothing merged).
+BoneMesh from_poly_data(vtkPolyData* surface);
+
 // Reads a bone file, by its extension (.vtp, .stl, .obj, .ply; anything else is
 // read as a SIMM bone file). Throws ParseError naming the file (and the line, for
 // SIMM files) when it cannot be read or holds no polygons.

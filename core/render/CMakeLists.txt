@@ -5,7 +5,7 @@ file(GLOB RECONSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(reconsim_render ${RECONSIM_RENDER_SOURCES})
 target_include_directories(reconsim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(reconsim_render
-  PUBLIC reconsim_io reconsim_plot
+  PUBLIC reconsim_io reconsim_plot reconsim_surgery
   PRIVATE
     VTK::CommonCore VTK::CommonDataModel VTK::CommonTransforms VTK::CommonExecutionModel
     VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::FiltersModeling

@@ -233,11 +233,27 @@ static Eigen::Vector3d vector_field(lua_State* L, int table, const char* key,
   return v;
 }
 
+// table[key] as a boolean, `fallback` when absent; an error for any other type.
+bool boolean_field(lua_State* L, int table, const char* key, bool fallback, const char* what) {
+  const int type = lua_getfield(L, table, key);
+  bool value = fallback;
+  if (type == LUA_TBOOLEAN) {
+    value = lua_toboolean(L, -1) != 0;
+  } else if (type != LUA_TNIL) {
+    luaL_error(L, "%s: %s must be true or false, not a %s", what, key, lua_typename(L, type));
+  }
+  lua_pop(L, 1);
+  return value;
+}
+
 // m:osteotomy{segment =, point =, normal =, moving = "distal" | "proximal",
-//   translate =, rotate = {axis =, angle = DEGREES, pivot =}, name =, joint =}
+//   translate =, rotate = {axis =, angle = DEGREES, pivot =}, name =, joint =,
+//   bones = true, keep_fiber_lengths = false}
 int model_osteotomy(lua_State* L) {
   luaL_checktype(L, 2, LUA_TTABLE);
-  check_keys(L, 2, {"segment", "point", "normal", "moving", "translate", "rotate", "name", "joint"},
+  check_keys(L, 2,
+             {"segment", "point", "normal", "moving", "translate", "rotate", "name", "joint",
+              "bones", "keep_fiber_lengths"},
              "osteotomy");
   Osteotomy op;
   op.segment = string_field(L, 2, "segment", "osteotomy");
@@ -279,6 +295,8 @@ int model_osteotomy(lua_State* L) {
   if (lua_getfield(L, 2, "joint") != LUA_TNIL)
     op.new_joint = string_field(L, 2, "joint", "osteotomy");
   lua_pop(L, 1);
+  op.cut_bones = boolean_field(L, 2, "bones", true, "osteotomy");
+  op.keep_fiber_lengths = boolean_field(L, 2, "keep_fiber_lengths", false, "osteotomy");
   return apply_and_return(L, op);
 }
 

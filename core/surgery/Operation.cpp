@@ -675,6 +675,8 @@ std::string to_lua(const Model& model, const Operation& op) {
                 ", pivot = " + lua_vector(o.pivot) + "}";
             if (!o.new_segment.empty()) line += ", name = " + quoted(o.new_segment);
             if (!o.new_joint.empty()) line += ", joint = " + quoted(o.new_joint);
+            if (!o.cut_bones) line += ", bones = false";
+            if (o.keep_fiber_lengths) line += ", keep_fiber_lengths = true";
             return line + "}";
           },
       },

@@ -205,7 +205,8 @@ struct RestoreJoint {
 // are decided). New segment and joint are appended.
 // Lua: m:osteotomy{segment = "femur", point = {x, y, z}, normal = {x, y, z},
 //        moving = "distal", translate = {x, y, z},
-//        rotate = {axis = {x, y, z}, angle = 20, pivot = {x, y, z}}, name = "...", joint = "..."}
+//        rotate = {axis = {x, y, z}, angle = 20, pivot = {x, y, z}}, name = "...", joint = "...",
+//        bones = true, keep_fiber_lengths = false}
 //      (angle in degrees)
 struct Osteotomy {
   std::string segment;
@@ -218,6 +219,12 @@ struct Osteotomy {
   Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
   std::string new_segment;  // default (empty): "<segment>_distal" / "<segment>_proximal"
   std::string new_joint;    // default (empty): "<new_segment>_osteotomy"
+  // Cut the segment's bone surfaces into the two fragments (surgery/BoneCutter.h says
+  // how). Off for sweeps that only need the muscles (Lua: bones = false).
+  bool cut_bones = true;
+  // Keep each muscle's normalized fiber length at the model's default pose by changing
+  // its tendon slack length (the surgeon's choice; Lua: keep_fiber_lengths = true).
+  bool keep_fiber_lengths = false;
 };
 
 using Operation =

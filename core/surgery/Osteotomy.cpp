@@ -3,9 +3,15 @@
 #include <Eigen/Geometry>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
+#include <memory>
+#include <set>
 #include <stdexcept>
 
 #include "model/Kinematics.h"
+#include "model/MusclePath.h"
+#include "model/MuscleTendon.h"
+#include "surgery/BoneCutter.h"
 
 namespace reconsim {
 
@@ -125,25 +131,135 @@ Joint osteotomy_joint(const Osteotomy& op, const std::string& name, int segment,
   return joint;
 }
 
+namespace {
+
+// "bones/r_femur" or "bones/r_femur.asc" -> "bones/r_femur_<fragment><suffix>.asc",
+// with a number added if a segment or made bone has that name already. A bone named
+// by an absolute path gets its fragment in bones/, beside the model, not beside the
+// original: saving never writes into someone else's geometry folder.
+std::string fragment_file_name(const Model& model, const std::string& bone,
+                               const std::string& fragment, const std::string& suffix) {
+  namespace fs = std::filesystem;
+  const fs::path original(bone);
+  const fs::path folder = original.is_absolute() ? fs::path("bones") : original.parent_path();
+  std::set<std::string> taken;
+  for (const Segment& segment : model.segments) {
+    taken.insert(segment.bone_files.begin(), segment.bone_files.end());
+  }
+  for (const auto& made : model.made_bones) taken.insert(made.first);
+  const std::string stem = original.stem().string() + "_" + fragment + suffix;
+  std::string name = (folder / (stem + ".asc")).generic_string();
+  for (int n = 2; taken.count(name); ++n) {
+    name = (folder / (stem + "_" + std::to_string(n) + ".asc")).generic_string();
+  }
+  return name;
+}
+
+// Gives each fragment its part of the cut segment's bones: a bone the plane crosses
+// becomes two made bones, one the plane misses keeps its file on its side.
+void share_bones(Model& result, const OsteotomyPlan& plan, int fragment,
+                 const SegmentBoneCut& cut) {
+  const std::vector<std::string> bones = result.segments[plan.segment].bone_files;
+  const std::vector<BoneMesh>& moving = plan.moving_side > 0 ? cut.above : cut.below;
+  const std::vector<BoneMesh>& fixed = plan.moving_side > 0 ? cut.below : cut.above;
+  std::vector<std::string> fixed_files, moving_files;
+  for (std::size_t i = 0; i < bones.size(); ++i) {
+    const bool has_moving = i < moving.size() && !moving[i].polygons.empty();
+    const bool has_fixed = i < fixed.size() && !fixed[i].polygons.empty();
+    if (has_moving && has_fixed) {
+      const std::string stays = fragment_file_name(result, bones[i], plan.new_segment, "_fixed");
+      result.made_bones[stays] = std::make_shared<const BoneMesh>(fixed[i]);
+      const std::string goes = fragment_file_name(result, bones[i], plan.new_segment, "");
+      result.made_bones[goes] = std::make_shared<const BoneMesh>(moving[i]);
+      fixed_files.push_back(stays);
+      moving_files.push_back(goes);
+    } else if (has_moving) {
+      moving_files.push_back(bones[i]);
+    } else {
+      fixed_files.push_back(bones[i]);
+    }
+  }
+  result.segments[plan.segment].bone_files = std::move(fixed_files);
+  result.segments[fragment].bone_files = std::move(moving_files);
+}
+
+// Equilibrium fiber length, pennation and muscle-tendon length of every muscle at
+// the model's default pose, fully activated.
+std::vector<MuscleTendonEquilibrium> default_pose_equilibria(const Model& model) {
+  State state(model);
+  update_kinematics(model, state);
+  std::vector<MuscleTendonEquilibrium> result;
+  for (int m = 0; m < static_cast<int>(model.muscles.size()); ++m) {
+    MuscleTendonParameters p = MuscleTendonParameters::of(model, m);
+    p.activation = 1.0;
+    result.push_back(solve_isometric(p, muscle_tendon_length(model, m, state)));
+  }
+  return result;
+}
+
+// Keeps each muscle's equilibrium fiber length at the default pose: the fiber, its
+// pennation and so its force stay, so the tendon must keep its strain. With the
+// tendon's length lT = lMT - lM cos(alpha) changing to lT' = lMT' - lM cos(alpha),
+// the same strain needs lsT' = lsT lT' / lT.
+void keep_fiber_lengths(Model& result, const Model& before) {
+  const std::vector<MuscleTendonEquilibrium> pre = default_pose_equilibria(before);
+  State state(result);
+  update_kinematics(result, state);
+  for (int m = 0; m < static_cast<int>(result.muscles.size()); ++m) {
+    const double length_after = muscle_tendon_length(result, m, state);
+    if (length_after == pre[m].muscle_tendon_length) continue;
+    const double along_fibers = pre[m].fiber_length * std::cos(pre[m].pennation_angle);
+    const double tendon_before = pre[m].muscle_tendon_length - along_fibers;
+    const double tendon_after = length_after - along_fibers;
+    if (!(tendon_before > 0.0) || !(tendon_after > 0.0)) {
+      fail("cannot keep " + result.muscles[m].name +
+           "'s fiber length: its tendon would have no length at the default pose");
+    }
+    const double slack = result.parameter(m, MuscleParameter::TendonSlackLength);
+    result.muscles[m].parameter(MuscleParameter::TendonSlackLength) =
+        slack * tendon_after / tendon_before;
+  }
+}
+
+}  // namespace
+
 void apply_osteotomy(Model& model, const Osteotomy& op, const OsteotomyPlan& plan) {
   Model result = model;  // nothing half done if anything throws
   const int fragment = static_cast<int>(result.segments.size());
-  // No bone files yet: cutting the segment's meshes into the two fragments is a
-  // separate part of the osteotomy tool (core/render).
-  result.segments.push_back(Segment{plan.new_segment, {}});
+  result.segments.push_back(Segment{plan.new_segment});
   for (int j : plan.moving_joints) {
     Joint& joint = result.joints[j];
     if (joint.parent == plan.segment) joint.parent = fragment;
     if (joint.child == plan.segment) joint.child = fragment;
   }
   const Eigen::Vector3d normal = op.normal.normalized();
+  auto moves = [&](const Eigen::Vector3d& x) {
+    return normal.dot(x - op.point) * plan.moving_side > 0.0;
+  };
   for (Muscle& muscle : result.muscles) {
     for (PathPoint& point : muscle.points) {
-      if (point.segment != plan.segment) continue;
-      if (normal.dot(point.position - op.point) * plan.moving_side > 0.0) point.segment = fragment;
+      if (point.segment == plan.segment && moves(point.position)) point.segment = fragment;
+    }
+  }
+  std::vector<Marker>& markers = result.segments[plan.segment].markers;
+  for (auto it = markers.begin(); it != markers.end();) {
+    if (moves(it->position)) {
+      result.segments[fragment].markers.push_back(*it);
+      it = markers.erase(it);
+    } else {
+      ++it;
     }
   }
   result.joints.push_back(osteotomy_joint(op, plan.new_joint, plan.segment, fragment));
+  if (op.cut_bones && !model.segments[plan.segment].bone_files.empty()) {
+    if (const SegmentBoneCutter& cutter = segment_bone_cutter()) {
+      if (const std::optional<SegmentBoneCut> cut =
+              cutter(model, plan.segment, op.point, op.normal)) {
+        share_bones(result, plan, fragment, *cut);
+      }
+    }
+  }
+  if (op.keep_fiber_lengths) keep_fiber_lengths(result, model);
   model = std::move(result);
 }
 

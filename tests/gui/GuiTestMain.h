@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "gui/GuiMain.h"
+#include "render/OsteotomyBones.h"
 #include "render/PrivateDisplay.h"
 
 namespace reconsim::gui::testing {
@@ -29,6 +30,7 @@ inline void useBuildPlugins() {
 
 inline int runTests(QObject& tests, int argc, char** argv) {
   useBuildPlugins();
+  render::install_osteotomy_bone_cutter();  // as the program's main() does
   std::unique_ptr<render::PrivateDisplay> display;
   if (!render::PrivateDisplay::display_available()) {
     try {

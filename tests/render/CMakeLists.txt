@@ -9,8 +9,11 @@
 # A failing image and its difference are written to render_failures/ in this
 # build folder, and their paths printed.
 file(GLOB test_render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-# Cutting bones needs no display: its own program below, without the Xvfb main.
-list(REMOVE_ITEM test_render_sources ${CMAKE_CURRENT_SOURCE_DIR}/test_bone_cut.cpp)
+# Cutting bones (and an osteotomy's fragments) needs no display: their own program
+# below, without the Xvfb main.
+set(test_bone_cut_sources ${CMAKE_CURRENT_SOURCE_DIR}/test_bone_cut.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_osteotomy_bones.cpp)
+list(REMOVE_ITEM test_render_sources ${test_bone_cut_sources})
 add_executable(test_render ${test_render_sources})
 target_link_libraries(test_render PRIVATE reconsim_render GTest::gtest
   VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOGeometry VTK::IOPLY VTK::IOXML
@@ -22,9 +25,9 @@ target_include_directories(test_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 gtest_discover_tests(test_render TEST_PREFIX "render." DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS "rendering" TIMEOUT 300)
 
-# Bone cutting (render/BoneCut.h): VTK's clipping, no display; label "core" like the
-# geometry suite, so the sanitizer run covers it.
-add_executable(test_bone_cut ${CMAKE_CURRENT_SOURCE_DIR}/test_bone_cut.cpp)
+# Bone cutting (render/BoneCut.h, render/OsteotomyBones.h): VTK's clipping, no
+# display; label "core" like the geometry suite, so the sanitizer run covers it.
+add_executable(test_bone_cut ${test_bone_cut_sources})
 target_link_libraries(test_bone_cut PRIVATE reconsim_render reconsim_io GTest::gtest
   GTest::gtest_main VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 target_compile_definitions(test_bone_cut PRIVATE ${RECONSIM_TEST_DEFINES})

@@ -1,0 +1,69 @@
+#include "render/OsteotomyBones.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "io/BoneFile.h"
+#include "io/ParseError.h"
+#include "render/BoneCut.h"
+#include "render/BoneGeometry.h"
+#include "render/GeometrySearch.h"
+
+namespace reconsim::render {
+
+namespace {
+
+bool is_vtk_format(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension == ".vtp" || extension == ".stl" || extension == ".obj" ||
+         extension == ".ply";
+}
+
+// The mesh as the file holds it: SIMM files exactly as written (the viewer's
+// surfaces have normals and split creases, which would open the surface).
+BoneMesh read_bone(const std::string& path) {
+  if (!is_vtk_format(path)) return read_bone_file(path);
+  return from_poly_data(read_geometry(path));
+}
+
+}  // namespace
+
+std::optional<SegmentBoneCut> cut_segment_bones(const Model& model, int segment,
+                                                const Eigen::Vector3d& point,
+                                                const Eigen::Vector3d& normal) {
+  const std::vector<std::string> folders =
+      geometry_search_path(model.folder, model.bone_path, {});
+  std::vector<BoneMesh> meshes;
+  for (const std::string& bone : model.segments.at(segment).bone_files) {
+    if (const auto made = model.made_bones.find(bone); made != model.made_bones.end()) {
+      meshes.push_back(*made->second);
+      continue;
+    }
+    const std::string path = find_geometry_file(folders, bone);
+    if (path.empty()) return std::nullopt;
+    try {
+      meshes.push_back(read_bone(path));
+    } catch (const ParseError& error) {
+      throw std::invalid_argument("cannot cut bone " + bone + ": " + error.what());
+    }
+  }
+  SegmentFragments cut;
+  try {
+    cut = cut_bones(meshes, point, normal);
+  } catch (const std::exception& error) {
+    throw std::invalid_argument("cannot cut the bones of segment " +
+                                model.segments[segment].name + ": " + error.what() +
+                                " (bones = false moves the muscles and joints without "
+                                "cutting the bones)");
+  }
+  return SegmentBoneCut{std::move(cut.below), std::move(cut.above)};
+}
+
+void install_osteotomy_bone_cutter() { set_segment_bone_cutter(cut_segment_bones); }
+
+}  // namespace reconsim::render
