@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "io/MuscleFileReader.h"
+#include "io/OsimReader.h"
 #include "io/ParseError.h"
 #include "io/Preprocessor.h"
 
@@ -48,6 +49,13 @@ LoadedModel load_model(const std::string& path, const std::string& muscle_path,
                        const ReadOptions& options) {
   std::error_code error;
   if (!fs::exists(path, error)) throw ParseError({path, 0, 0}, "no such file or folder");
+  // OpenSim's models are read by their own reader, into the same model.
+  if (fs::path(path).extension() == ".osim" && !fs::is_directory(path, error)) {
+    if (!muscle_path.empty()) {
+      throw ParseError({path, 0, 0}, "an OpenSim model holds its muscles; no muscle file is read");
+    }
+    return read_osim(path);
+  }
   LoadedModel loaded;
   loaded.joint_file = fs::is_directory(path, error) ? find_joint_file(path) : path;
 

@@ -17,7 +17,8 @@ struct LoadedModel {
   std::vector<std::string> warnings;  // "file:line: warning: ..." or "warning: ..."
 };
 
-// `path` is a .jnt file or a folder holding exactly one .jnt file. The muscle file
+// `path` is a .jnt file, a folder holding exactly one .jnt file, or an OpenSim model
+// (.osim, io/OsimReader.h; coordinates and muscles keep their OpenSim names). The muscle file
 // is `muscle_path` when given, else the one the joint file names (`muscle_file`),
 // else the .msl beside the joint file with the same stem, if there is one.
 // Throws ParseError for any problem in the files.

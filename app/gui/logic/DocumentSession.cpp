@@ -9,6 +9,7 @@
 #include "gui/logic/ProblemLog.h"
 #include "io/ModelReader.h"
 #include "io/ModelWriter.h"
+#include "io/OsimWriter.h"
 #include "model/Evaluation.h"
 #include "model/Kinematics.h"
 
@@ -166,6 +167,14 @@ void DocumentSession::save() {
 
 void DocumentSession::saveAs(const QString& jointFile) {
   const QFileInfo target(jointFile);
+  // An OpenSim model is written back as one (OsimWriter.h); the session's files stay.
+  if (target.suffix().compare(QLatin1String("osim"), Qt::CaseInsensitive) == 0) {
+    export_osim(model(), target.absoluteFilePath().toStdString(), /*overwrite=*/true);
+    jointFile_ = target.absoluteFilePath();
+    muscleFile_.clear();
+    setModified(false);
+    return;
+  }
   const SavedFiles saved = save_model(model(), target.absolutePath().toStdString(),
                                       target.completeBaseName().toStdString(), true);
   jointFile_ = QFileInfo(QString::fromStdString(saved.joint_file)).absoluteFilePath();

@@ -284,6 +284,16 @@ bool MainWindow::closeDocument(DocumentSession* document) {
 }
 
 bool MainWindow::saveDocument(DocumentSession* document) {
+  // Saving over an OpenSim file would lose what ReconSim reads but does not write
+  // back (wrap objects, Thelen's curve parameters): the user chooses where, the
+  // SIMM files beside it offered first.
+  if (document->jointFile().endsWith(QLatin1String(".osim"), Qt::CaseInsensitive)) {
+    const QFileInfo source(document->jointFile());
+    const QString file = QFileDialog::getSaveFileName(
+        this, tr("Save model as"), source.absolutePath() + "/" + source.completeBaseName() + ".jnt",
+        tr("SIMM joint files (*.jnt);;OpenSim models (*.osim)"));
+    return !file.isEmpty() && saveDocumentAs(document, file);
+  }
   return saveDocumentAs(document, document->jointFile());
 }
 
@@ -406,7 +416,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 void MainWindow::openDialog() {
   const QStringList files = QFileDialog::getOpenFileNames(
       this, tr("Open model (a joint file, and its muscle file if it is elsewhere)"), QString(),
-      tr("SIMM models (*.jnt *.msl);;All files (*)"));
+      tr("Models (*.jnt *.msl *.osim);;SIMM models (*.jnt *.msl);;OpenSim models (*.osim);;"
+         "All files (*)"));
   QString joint, muscle;
   for (const QString& f : files) {
     if (f.endsWith(QLatin1String(".msl"), Qt::CaseInsensitive)) {
@@ -434,8 +445,9 @@ void MainWindow::saveCurrent() {
 void MainWindow::saveCurrentAs() {
   DocumentSession* d = workspace_->current();
   if (!d) return;
-  const QString file = QFileDialog::getSaveFileName(this, tr("Save model as"), d->jointFile(),
-                                                    tr("SIMM joint files (*.jnt)"));
+  const QString file =
+      QFileDialog::getSaveFileName(this, tr("Save model as"), d->jointFile(),
+                                   tr("SIMM joint files (*.jnt);;OpenSim models (*.osim)"));
   if (!file.isEmpty()) saveDocumentAs(d, file);
 }
 
