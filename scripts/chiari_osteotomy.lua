@@ -47,22 +47,6 @@
 local rs = require("reconsim")
 local out = arg[1] or "out"
 
--- Landmarks, pelvis frame (metres).
--- The hip joint centre: the hip joint's translation, pelvis -> femur, in
--- lower_limb_1990.jnt (tx, ty, tz; README corrections 1 and 2).
-local HIP_CENTRE = {-0.0707, -0.0661, 0.0835}
--- The start of the cut, on the lateral surface of the ilium at the superior margin of
--- the acetabulum. Estimated from bones/r_pelvis.asc: the acetabular surface is the
--- pelvis vertices 0.0245 m from the hip centre; its highest vertex is at y = -0.0417
--- and the lateral rim at that height is at z = 0.100-0.102 (vertices (-0.0749,
--- -0.0446, 0.1012), (-0.0706, -0.0447, 0.1005)). The cut starts just above the
--- margin, y = -0.040, at the hip centre's x.
-local CUT_POINT = {-0.0707, -0.0400, 0.1010}
--- The right sacroiliac joint. Estimated from bones/r_pelvis.asc and bones/sacrum.asc:
--- the iliac vertices nearest the sacrum (within 6 mm of the nearest, 21 vertices, the
--- auricular surface) are centred at (-0.1279, 0.0385, 0.0540); the sacrum's lateral
--- surface there is at z = 0.046. The joint is taken between them.
-local SACROILIAC = {-0.1280, 0.0385, 0.0500}
 -- Path points of the pelvis segment that lie on the sacrum or the lumbar spine (the
 -- origins of GMAX3, PERI and PSOAS): the cut stops at the sciatic notch and the inner
 -- wall of the pelvis and never reaches them, but the infinite cutting plane passes
@@ -83,6 +67,17 @@ local GRID = {ang = {0, 10, 20, 30, 40, 50}, dis = {0, 0.01, 0.02, 0.03},
               rot = {0, 10, 20, 30}}
 
 local m = rs.load_default()
+
+-- Landmarks, pelvis frame (metres): the model's markers (the model's README gives
+-- each one's source or estimate), read before any cut.
+-- The hip joint centre: the hip joint's translation, pelvis -> femur.
+local HIP_CENTRE = m:marker("hip_centre").position
+-- The start of the cut, on the lateral surface of the ilium just above the superior
+-- margin of the acetabulum, at the hip centre's x.
+local CUT_POINT = m:marker("acetabular_roof").position
+-- The right sacroiliac joint, between the ilium's auricular surface and the sacrum.
+local SACROILIAC = m:marker("r_sacroiliac").position
+
 local function anatomical()
   m:set{hip_flexion = 0, hip_adduction = 0, hip_rotation = 0, knee_angle = 0,
         ankle_angle = 0, subtalar_angle = 0, mtp_angle = 0}

@@ -7,7 +7,8 @@
 -- Geometry, femur frame (X anterior, Y superior, Z lateral; origin the centre of the
 -- femoral head). The shaft axis passes through the centres of the femur's cross
 -- sections at y = -0.10 and y = -0.30 (the middle of the bounding box of the vertices of
--- bones/r_femur.asc within 6 mm of each level): SHAFT_TOP and SHAFT_BOTTOM below. The
+-- bones/r_femur.asc within 6 mm of each level): the model's markers shaft_proximal and
+-- shaft_distal, SHAFT_TOP and SHAFT_BOTTOM below. The
 -- cut is the plane through SHAFT_TOP normal to the axis (below the iliopsoas and
 -- pectineus insertions, y = -0.054 to -0.082, so the adductors' and vasti's
 -- attachments, and the knee, go with the fragment). The rotation is about the axis,
@@ -30,8 +31,11 @@
 local rs = require("reconsim")
 local out = arg[1] or "out"
 
-local SHAFT_TOP = {-0.0046, -0.1000, 0.0300}
-local SHAFT_BOTTOM = {0.0178, -0.3000, 0.0137}
+local m = rs.load_default()
+-- The shaft axis's two points: the femur's markers shaft_proximal and shaft_distal (the
+-- model's README gives their estimate), read before any cut.
+local SHAFT_TOP = m:marker("shaft_proximal").position
+local SHAFT_BOTTOM = m:marker("shaft_distal").position
 local DEROTATIONS = {10, 20, 30}  -- external, degrees
 local ROTATION = {from = -20, to = 20, step = 1}
 
@@ -45,7 +49,6 @@ do
   for i = 1, 3 do axis[i] = axis[i] / math.sqrt(n) end
 end
 
-local m = rs.load_default()
 local function neutral()
   m:set{hip_flexion = 0, hip_adduction = 0, hip_rotation = 0, knee_angle = 0,
         ankle_angle = 0, subtalar_angle = 0, mtp_angle = 0}

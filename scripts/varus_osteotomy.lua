@@ -31,8 +31,11 @@
 local rs = require("reconsim")
 local out = arg[1] or "out"
 
-local SHAFT_TOP = {-0.0046, -0.1000, 0.0300}
-local SHAFT_BOTTOM = {0.0178, -0.3000, 0.0137}
+local m = rs.load_default()
+-- The shaft axis's two points: the femur's markers shaft_proximal and shaft_distal (the
+-- model's README gives their estimate), read before any cut.
+local SHAFT_TOP = m:marker("shaft_proximal").position
+local SHAFT_BOTTOM = m:marker("shaft_distal").position
 local CUT_HEIGHT = -0.07
 local VARUS = {10, 20, 30}  -- degrees
 local ABDUCTORS = {"GMED1", "GMED2", "GMED3", "GMIN1", "GMIN2", "GMIN3", "TFL"}
@@ -50,7 +53,6 @@ do
   for i = 1, 3 do cut_point[i] = SHAFT_TOP[i] + t * axis[i] end
 end
 
-local m = rs.load_default()
 local function neutral()
   m:set{hip_flexion = 0, hip_adduction = 0, hip_rotation = 0, knee_angle = 0,
         ankle_angle = 0, subtalar_angle = 0, mtp_angle = 0}

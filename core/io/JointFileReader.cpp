@@ -188,6 +188,8 @@ class JointFileParser {
           segment.bone_files.push_back(file.text);
         }
         declared_file_count_ = 0;
+      } else if (t.text == "marker") {
+        segment.markers.push_back(parse_marker(t, segment.name));
       } else if (t.text == "name:" || t.text == "name") {
         // The 1990 dialect's display name ("right_shank"); the segment is known by
         // the word after beginsegment, which the muscle file refers to.
@@ -201,6 +203,55 @@ class JointFileParser {
       }
     }
     model().segments.push_back(std::move(segment));
+  }
+
+  // `marker NAME x y z [weight] [fixed|hidden|visible]...`, all on the keyword's line. The
+  // position is in the segment's frame, in the file's length units like the joints'
+  // translations (which the reader takes as metres).
+  Marker parse_marker(const Token& keyword, const std::string& segment) {
+    const Token name = block_name(keyword, "a marker name");
+    // Procedures find a marker by its name alone, so it names one point in the model.
+    check_unique(marker_names_, name, "marker");
+    Marker marker;
+    marker.name = name.text;
+    for (int i = 0; i < 3; ++i) {
+      if (!ts_.same_line(keyword)) {
+        ts_.fail(keyword.where, "marker " + marker.name + " in segment " + segment +
+                                    " needs 3 numbers x y z; found " + std::to_string(i));
+      }
+      marker.position[i] = ts_.next_number("a marker coordinate");
+    }
+    bool has_weight = false, has_flag = false, visible = false;
+    while (ts_.same_line(keyword)) {
+      const Token& t = ts_.peek("");
+      double value;
+      if (!has_weight && !has_flag && TokenStream::parse_number(t.text, value)) {
+        marker.weight = ts_.next_number("the marker's weight");
+        if (marker.weight < 0.0) {
+          ts_.fail(t.where,
+                   "marker " + marker.name + ": the weight must not be negative, found " + t.text);
+        }
+        has_weight = true;
+        continue;
+      }
+      ts_.next("");
+      if (t.text == "fixed") {
+        marker.fixed = true;
+      } else if (t.text == "hidden") {
+        marker.hidden = true;
+      } else if (t.text == "visible") {
+        visible = true;
+      } else {
+        ts_.fail(t.where, "marker " + marker.name + ": expected fixed, hidden or visible" +
+                              (has_weight || has_flag ? "" : " (or a weight)") + ", found '" +
+                              t.text + "'");
+      }
+      if (marker.hidden && visible) {
+        ts_.fail(t.where, "marker " + marker.name + " is both hidden and visible");
+      }
+      has_flag = true;
+    }
+    return marker;
   }
 
   // ---- generalized coordinates ----------------------------------------------
@@ -588,7 +639,7 @@ class JointFileParser {
   JointFileResult result_;
   int declared_file_count_ = 0;
   std::map<std::string, SourceLocation> segment_names_, coordinate_names_, joint_names_,
-      function_names_;
+      function_names_, marker_names_;
   std::vector<SourceLocation> function_where_;
   std::vector<RawCoordinate> raw_coordinates_;
   std::vector<PendingJoint> pending_joints_;
@@ -608,6 +659,19 @@ std::vector<FunctionUnits> later_dialect_function_units(const Model& model) {
                         ? radians_to_degrees(1.0)
                         : 1.0;
         u.y_scale = Joint::is_rotation(dof) ? radians_to_degrees(1.0) : 1.0;
+      }
+    }
+  }
+  // A moving path point's function (`fN(GC)` in the muscle file): x in the
+  // coordinate's units, y a length.
+  for (const Muscle& muscle : model.muscles) {
+    for (const PathPoint& point : muscle.points) {
+      for (const auto& motion : point.moving) {
+        if (!motion) continue;
+        units[motion->function].x_scale =
+            model.coordinates[motion->coordinate].kind == CoordinateKind::Rotational
+                ? radians_to_degrees(1.0)
+                : 1.0;
       }
     }
   }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "io/BoneFile.h"
 #include "io/JointFileReader.h"
 #include "io/NumberFormat.h"
 #include "model/Units.h"
@@ -69,6 +70,14 @@ void write_joint_file(const Model& model, std::ostream& out, const std::string& 
   for (const Segment& segment : model.segments) {
     out << "\nbeginsegment " << segment.name << "\n";
     for (const std::string& bone : segment.bone_files) out << "bone " << bone << "\n";
+    for (const Marker& marker : segment.markers) {
+      out << "marker " << marker.name << " " << vector_text(marker.position);
+      // SIMM's defaults (weight 1, neither fixed nor hidden) are left out.
+      if (marker.weight != 1.0) out << " " << format_number(marker.weight);
+      if (marker.fixed) out << " fixed";
+      if (marker.hidden) out << " hidden";
+      out << "\n";
+    }
     out << "endsegment\n";
   }
   for (const Coordinate& c : model.coordinates) {
@@ -128,7 +137,17 @@ void write_muscle(std::ostream& out, const Model& model, const Muscle& muscle) {
   if (!muscle.points.empty()) {
     out << "beginpoints\n";
     for (const PathPoint& point : muscle.points) {
-      out << vector_text(point.position) << " segment " << model.segments[point.segment].name;
+      // A moving point's coordinate is its function of the joint file: `fN(GC)`.
+      for (int axis = 0; axis < 3; ++axis) {
+        if (axis > 0) out << " ";
+        if (const auto& motion = point.moving[axis]) {
+          out << model.functions[motion->function].name << "("
+              << model.coordinates[motion->coordinate].name << ")";
+        } else {
+          out << format_number(point.position[axis]);
+        }
+      }
+      out << " segment " << model.segments[point.segment].name;
       for (const CoordinateRange& range : point.ranges) {
         const Coordinate& c = model.coordinates[range.coordinate];
         const double s = coordinate_scale(c);
@@ -202,7 +221,8 @@ SavedFiles save_model(const Model& model, const std::string& directory,
   fs::create_directories(directory, error);
   if (error) throw std::runtime_error("cannot create " + directory + ": " + error.message());
   SavedFiles files{(fs::path(directory) / (base_name + ".jnt")).string(),
-                   (fs::path(directory) / (base_name + ".msl")).string()};
+                   (fs::path(directory) / (base_name + ".msl")).string(),
+                   {}};
   if (!overwrite) {
     for (const std::string& path : {files.joint_file, files.muscle_file}) {
       if (fs::exists(path)) {
@@ -210,9 +230,34 @@ SavedFiles save_model(const Model& model, const std::string& directory,
       }
     }
   }
+  // The bones made in this session (an osteotomy's fragments) go beside the joint file
+  // under the names its segments list, first, so a joint file is never left naming a
+  // bone that is not there.
+  std::vector<std::pair<fs::path, const BoneMesh*>> bones;
+  for (const Segment& segment : model.segments) {
+    for (const std::string& bone : segment.bone_files) {
+      const auto made = model.made_bones.find(bone);
+      if (made == model.made_bones.end()) continue;
+      const fs::path path = fs::path(bone).is_absolute() ? fs::path(bone)
+                                                          : fs::path(directory) / bone;
+      if (!overwrite && fs::exists(path)) {
+        throw std::runtime_error(path.string() + " exists already; not replacing it");
+      }
+      bones.emplace_back(path, made->second.get());
+    }
+  }
   std::ostringstream joints, muscles;
   write_joint_file(model, joints, base_name + ".msl");
   write_muscle_file(model, muscles);
+  for (const auto& [path, mesh] : bones) {
+    fs::create_directories(path.parent_path(), error);
+    if (error) {
+      throw std::runtime_error("cannot create " + path.parent_path().string() + ": " +
+                               error.message());
+    }
+    write_bone_file(*mesh, BoneFileFormat::Ascii1990, path.string());
+    files.bone_files.push_back(path.string());
+  }
   write_file_atomically(files.joint_file, joints.str());
   write_file_atomically(files.muscle_file, muscles.str());
   return files;

@@ -21,7 +21,9 @@ class Comparer {
       if (options_.compare_bone_files && a_.segments[i].bone_files != b_.segments[i].bone_files) {
         differ(where + ": bone files differ");
       }
+      if (options_.compare_markers) markers(where, a_.segments[i], b_.segments[i]);
     }
+    if (options_.compare_made_bones) made_bones();
     count("coordinates", a_.coordinates.size(), b_.coordinates.size());
     for (std::size_t i = 0; i < std::min(a_.coordinates.size(), b_.coordinates.size()); ++i) {
       coordinate(a_.coordinates[i], b_.coordinates[i]);
@@ -80,6 +82,56 @@ class Comparer {
   }
   void flag(const std::string& what, bool x, bool y) {
     if (x != y) differ(what + ": " + (x ? "yes" : "no") + " vs " + (y ? "yes" : "no"));
+  }
+
+  void markers(const std::string& where, const Segment& x, const Segment& y) {
+    count(where + " markers", x.markers.size(), y.markers.size());
+    for (std::size_t k = 0; k < std::min(x.markers.size(), y.markers.size()); ++k) {
+      const Marker& mx = x.markers[k];
+      const Marker& my = y.markers[k];
+      const std::string mw = where + " marker " + mx.name;
+      text(mw + " name", mx.name, my.name);
+      for (int c = 0; c < 3; ++c) number(mw + " " + "xyz"[c], mx.position[c], my.position[c]);
+      number(mw + " weight", mx.weight, my.weight);
+      flag(mw + " fixed", mx.fixed, my.fixed);
+      flag(mw + " hidden", mx.hidden, my.hidden);
+    }
+  }
+
+  bool near(double x, double y) const {
+    const double tolerance = options_.relative_tolerance * std::max(std::abs(x), std::abs(y)) +
+                             options_.absolute_tolerance;
+    return x == y || std::abs(x - y) <= tolerance;
+  }
+  bool near(const std::vector<Eigen::Vector3d>& x, const std::vector<Eigen::Vector3d>& y) const {
+    if (x.size() != y.size()) return false;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      for (int c = 0; c < 3; ++c) {
+        if (!near(x[i][c], y[i][c])) return false;
+      }
+    }
+    return true;
+  }
+
+  // One line per bone: a mesh has thousands of numbers, and which one differs says little.
+  void made_bones() {
+    for (const auto& [name, mesh] : a_.made_bones) {
+      const auto other = b_.made_bones.find(name);
+      if (other == b_.made_bones.end()) {
+        differ("made bone " + name + " is only in the first model");
+        continue;
+      }
+      const BoneMesh* x = mesh.get();
+      const BoneMesh* y = other->second.get();
+      if (x == y) continue;
+      if (!x || !y || x->polygons != y->polygons || !near(x->vertices, y->vertices) ||
+          !near(x->normals, y->normals)) {
+        differ("made bone " + name + " differs");
+      }
+    }
+    for (const auto& [name, mesh] : b_.made_bones) {
+      if (!a_.made_bones.count(name)) differ("made bone " + name + " is only in the second model");
+    }
   }
 
   void coordinate(const Coordinate& x, const Coordinate& y) {

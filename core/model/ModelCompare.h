@@ -17,6 +17,11 @@ struct CompareOptions {
   // coordinates; e.g. the 1990 file's "2" for "femur", "q4" for "knee_angle").
   std::map<std::string, std::string> renamed;
   bool compare_bone_files = true;
+  // Each segment's markers (names, positions, weights, flags), in order.
+  bool compare_markers = true;
+  // Model::made_bones: the same bone names, and for each the same mesh (its numbers
+  // within the tolerances above).
+  bool compare_made_bones = true;
 };
 
 // Each difference found, as a readable line ("muscle SOL: max_force 2839 vs 2840");

@@ -4,6 +4,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
+#include <vtkGlyph3D.h>
 #include <vtkGlyph3DMapper.h>
 #include <vtkLightKit.h>
 #include <vtkLookupTable.h>
@@ -37,6 +38,10 @@ namespace {
 
 constexpr double kPointRadius = 0.004;  // m: path point spheres
 constexpr double kHighlightPointRadius = 0.007;
+constexpr double kMarkerRadius = 0.006;  // m: marker spheres
+// Markers are landmarks, not attachments: a lime green that no muscle group, color
+// scale or highlight uses.
+constexpr double kMarkerColor[3] = {0.55, 1.00, 0.10};
 constexpr double kFrameLength = 0.07;      // m: segment frame axes
 constexpr double kJointAxisLength = 0.12;  // m: joint rotation axes
 constexpr double kFloorSpacing = 0.05;     // m: floor grid
@@ -87,6 +92,20 @@ struct ModelScene::Impl {
   vtkSmartPointer<vtkActor> point_actor;
   std::vector<int> point_offset;  // first point of each muscle in point_data
 
+  // Markers: every segment's visible (not hidden) markers as one set of spheres in the
+  // root frame, moved with the pose like the path points. A handful of points: glyphed
+  // by a filter into a plain surface, so no other actor has their kind of mapper.
+  struct DrawnMarker {
+    int segment = -1;
+    Eigen::Vector3d position;  // in the segment's frame
+    bool operator==(const DrawnMarker& o) const {
+      return segment == o.segment && position == o.position;
+    }
+  };
+  std::vector<DrawnMarker> drawn_markers;
+  vtkSmartPointer<vtkPolyData> marker_centres;
+  vtkSmartPointer<vtkActor> marker_actor;
+
   vtkSmartPointer<vtkActor> frames_actor;  // all segments' frames, in the root frame
   vtkSmartPointer<vtkPolyData> frames_data;
   vtkSmartPointer<vtkActor> joint_axes_actor;
@@ -98,8 +117,11 @@ struct ModelScene::Impl {
   vtkSmartPointer<vtkLookupTable> legend_colors;
 
   void build_bones(const Model& model, const std::string& model_folder);
+  void add_bone_actor(vtkPolyData* surface, int segment);
   void build_muscles(const Model& model);
   void build_frames(const Model& model);
+  void build_markers(const Model& model);
+  void update_markers(const Model& model, const State& state);
   void build_legend();
   void apply_options();
   void place_floor();
@@ -127,6 +149,7 @@ ModelScene::ModelScene(const Model& model, const std::string& model_folder,
   s.build_bones(model, model_folder);
   s.build_muscles(model);
   s.build_frames(model);
+  s.build_markers(model);
   s.build_legend();
   set_options(options);
 }
@@ -141,6 +164,13 @@ void ModelScene::Impl::build_bones(const Model& model, const std::string& model_
     segment_matrices[s] = vtkSmartPointer<vtkMatrix4x4>::New();
     const Segment& segment = model.segments[s];
     for (const std::string& bone : segment.bone_files) {
+      vtkSmartPointer<vtkPolyData> surface;
+      // An osteotomy's fragments are in the model until it is saved.
+      if (const auto made = model.made_bones.find(bone); made != model.made_bones.end()) {
+        surface = to_poly_data(*made->second);
+        add_bone_actor(surface, static_cast<int>(s));
+        continue;
+      }
       const std::string path = find_geometry_file(folders, bone);
       if (path.empty()) {
         std::string searched;
@@ -149,7 +179,6 @@ void ModelScene::Impl::build_bones(const Model& model, const std::string& model_
                            "' not found (searched " + searched + "); drawn without it");
         continue;
       }
-      vtkSmartPointer<vtkPolyData> surface;
       try {
         surface = read_cached_geometry(path);
       } catch (const ParseError& error) {
@@ -161,22 +190,26 @@ void ModelScene::Impl::build_bones(const Model& model, const std::string& model_
                            " drawn without it");
         continue;
       }
-      vtkNew<vtkPolyDataMapper> mapper;
-      mapper->SetInputData(surface);
-      mapper->ScalarVisibilityOff();  // some VTP files carry arrays that are not colors
-      auto actor = vtkSmartPointer<vtkActor>::New();
-      actor->SetMapper(mapper);
-      actor->SetUserMatrix(segment_matrices[s]);
-      vtkProperty* p = actor->GetProperty();
-      p->SetColor(kBoneColor.r, kBoneColor.g, kBoneColor.b);
-      p->SetSpecular(0.15);
-      p->SetSpecularPower(20);
-      p->SetDiffuse(0.85);
-      p->SetAmbient(0.12);
-      renderer->AddActor(actor);
-      bone_actors.push_back(actor);
+      add_bone_actor(surface, static_cast<int>(s));
     }
   }
+}
+
+void ModelScene::Impl::add_bone_actor(vtkPolyData* surface, int segment) {
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(surface);
+  mapper->ScalarVisibilityOff();  // some VTP files carry arrays that are not colors
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->SetUserMatrix(segment_matrices[segment]);
+  vtkProperty* p = actor->GetProperty();
+  p->SetColor(kBoneColor.r, kBoneColor.g, kBoneColor.b);
+  p->SetSpecular(0.15);
+  p->SetSpecularPower(20);
+  p->SetDiffuse(0.85);
+  p->SetAmbient(0.12);
+  renderer->AddActor(actor);
+  bone_actors.push_back(actor);
 }
 
 void ModelScene::Impl::build_muscles(const Model& model) {
@@ -336,6 +369,57 @@ void ModelScene::Impl::build_frames(const Model& model) {
   renderer->AddActor(floor_actor);
 }
 
+void ModelScene::Impl::build_markers(const Model& model) {
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(kMarkerRadius);
+  sphere->SetThetaResolution(12);
+  sphere->SetPhiResolution(8);
+  marker_centres = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  marker_centres->SetPoints(points);
+  vtkNew<vtkGlyph3D> glyphs;
+  glyphs->SetInputData(marker_centres);
+  glyphs->SetSourceConnection(sphere->GetOutputPort());
+  glyphs->ScalingOff();
+  glyphs->OrientOff();
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(glyphs->GetOutputPort());
+  mapper->ScalarVisibilityOff();
+  marker_actor = vtkSmartPointer<vtkActor>::New();
+  marker_actor->SetMapper(mapper);
+  marker_actor->GetProperty()->SetColor(kMarkerColor[0], kMarkerColor[1], kMarkerColor[2]);
+  marker_actor->GetProperty()->SetAmbient(0.3);
+  marker_actor->PickableOff();
+  renderer->AddActor(marker_actor);
+  drawn_markers.clear();
+  update_markers(model, State());
+}
+
+void ModelScene::Impl::update_markers(const Model& model, const State& state) {
+  std::vector<DrawnMarker> markers;
+  for (std::size_t s = 0; s < model.segments.size(); ++s) {
+    for (const Marker& marker : model.segments[s].markers) {
+      if (!marker.hidden) markers.push_back({static_cast<int>(s), marker.position});
+    }
+  }
+  vtkPoints* points = marker_centres->GetPoints();
+  // An edit (an osteotomy moves markers to its fragment) changes the set.
+  if (markers != drawn_markers) {
+    drawn_markers = std::move(markers);
+    points->SetNumberOfPoints(static_cast<vtkIdType>(drawn_markers.size()));
+  }
+  for (std::size_t k = 0; k < drawn_markers.size(); ++k) {
+    const DrawnMarker& m = drawn_markers[k];
+    const bool placed = static_cast<std::size_t>(m.segment) < state.segment_to_root.size();
+    const Eigen::Vector3d x =
+        placed ? state.segment_to_root[m.segment].apply(m.position) : m.position;
+    points->SetPoint(static_cast<vtkIdType>(k), x.data());
+  }
+  points->Modified();
+  marker_centres->Modified();
+}
+
 void ModelScene::Impl::build_legend() {
   legend_colors = vtkSmartPointer<vtkLookupTable>::New();
   legend_colors->SetNumberOfTableValues(64);
@@ -402,6 +486,7 @@ void ModelScene::Impl::apply_options() {
     }
   }
   point_actor->SetVisibility(options.show_points);
+  marker_actor->SetVisibility(options.show_points);
   frames_actor->SetVisibility(options.show_frames);
   joint_axes_actor->SetVisibility(options.show_joint_axes);
   update_floor_visibility();
@@ -449,6 +534,7 @@ void ModelScene::update(const Model& model, const State& state) {
   }
   // The actors cache their composite matrix by their own modification time.
   for (vtkActor* actor : s.bone_actors) actor->Modified();
+  s.update_markers(model, state);
 
   if (!same_structure) s.build_muscles(model);
   s.update_muscles(model, state);

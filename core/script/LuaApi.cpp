@@ -13,6 +13,12 @@
 
 namespace reconsim {
 namespace lua {
+
+// LuaMarkerApi.cpp: a model's markers.
+int model_markers(lua_State* L);
+int model_marker(lua_State* L);
+int model_marker_position(lua_State* L);
+
 namespace {
 
 // ---- reconsim.* -------------------------------------------------------------
@@ -389,6 +395,9 @@ const luaL_Reg kModelMethods[] = {
     {"groups", protect<model_groups>},
     {"group", protect<model_group>},
     {"coordinates", protect<model_coordinates>},
+    {"markers", protect<model_markers>},
+    {"marker", protect<model_marker>},
+    {"marker_position", protect<model_marker_position>},
     {"moment", protect<model_moment>},
     {"sweep", protect<model_sweep>},
     {"save", protect<model_save>},

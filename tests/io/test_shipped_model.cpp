@@ -118,6 +118,9 @@ TEST(ShippedModel, EqualsTheFaithful1990Transcription) {
   EXPECT_EQ(shipped().dialect, Dialect::Simm);
   CompareOptions options;
   options.relative_tolerance = 1e-12;
+  // The shipped file adds landmarks for the procedures (its README, "Markers"); the
+  // 1990 file has none.
+  options.compare_markers = false;
   // The 1990 file numbers its segments and coordinates through #define.
   options.renamed = {{"1", "pelvis"}, {"2", "femur"},   {"3", "tibia"},      {"4", "patella"},
                      {"5", "talus"},  {"6", "calcn"},   {"7", "toes"},

@@ -380,6 +380,8 @@ TEST(Osteotomy, SaveAndLoadKeepTheCut) {
   const Model read = load_model(files.joint_file).model;
   CompareOptions exact;
   exact.compare_bone_files = true;
+  // Saved fragments are read back as bone files, not made bones (test_osteotomy_bones).
+  exact.compare_made_bones = false;
   EXPECT_EQ(compare_models(cut, read, exact), std::vector<std::string>{});
   std::mt19937 rng(44);
   State a(cut);
