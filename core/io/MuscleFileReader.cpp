@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "io/NumberFormat.h"
 #include "io/TokenStream.h"
@@ -238,20 +239,20 @@ class MuscleFileParser {
     while (!ts_.accept("endpoints")) {
       const Token& first = ts_.peek("'endpoints'");
       double probe;
-      if (!TokenStream::parse_number(first.text, probe)) {
-        if (ts_.peek("").text.rfind("f", 0) == 0 && first.text.size() > 1 &&
-            std::isdigit(static_cast<unsigned char>(first.text[1]))) {
-          ts_.fail(first.where,
-                   "moving path points (a coordinate given as a function) are "
-                   "not supported yet");
-        }
+      if (!TokenStream::parse_number(first.text, probe) && !is_function_call(first)) {
         ts_.fail(first.where,
                  "expected a path point 'x y z segment NAME' or 'endpoints' in "
                  "muscle " +
                      muscle.name + ", found '" + first.text + "'");
       }
       PathPoint point;
-      for (int i = 0; i < 3; ++i) point.position[i] = ts_.next_number("a point coordinate");
+      for (int i = 0; i < 3; ++i) {
+        if (is_function_call(ts_.peek("a point coordinate"))) {
+          point.moving[i] = parse_point_motion(muscle);
+        } else {
+          point.position[i] = ts_.next_number("a point coordinate");
+        }
+      }
       const Token keyword = ts_.peek("'segment'");
       ts_.expect("segment");
       if (!ts_.same_line(keyword)) ts_.fail(keyword.where, "'segment' needs a segment name");
@@ -285,6 +286,37 @@ class MuscleFileParser {
     }
   }
 
+  // `fN(` where a number should be: a coordinate of a moving point.
+  bool is_function_call(const Token& t) {
+    double number;
+    return !TokenStream::parse_number(t.text, number) && model_.find_function(t.text) >= 0;
+  }
+
+  // `fN(GC)`: the point's coordinate follows function fN of the joint file at GC.
+  PointMotion parse_point_motion(const Muscle& muscle) {
+    const Token& function = ts_.next("a function name");
+    ts_.expect("(");
+    const Token& coordinate = ts_.next("a coordinate name");
+    ts_.expect(")");
+    PointMotion motion{model_.find_function(function.text),
+                       model_.find_coordinate(coordinate.text)};
+    if (motion.coordinate < 0) {
+      ts_.fail(coordinate.where, "undefined coordinate '" + coordinate.text +
+                                     "' in a moving point of muscle " + muscle.name);
+    }
+    moving_uses_.push_back({motion, function.where});
+    return motion;
+  }
+
+ public:
+  struct MovingUse {
+    PointMotion motion;
+    SourceLocation where;
+  };
+  // Every `fN(GC)` read, for the units of the functions (parse_muscle_tokens).
+  std::vector<MovingUse> moving_uses_;
+
+ private:
   CoordinateRange parse_range() {
     const Token& coordinate = ts_.next("a coordinate name");
     CoordinateRange range;
@@ -312,11 +344,59 @@ class MuscleFileParser {
 
 }  // namespace
 
+// The later dialect writes a function's x in degrees when its coordinate is
+// rotational; its y, for a moving point, is a length (metres). The joint file's
+// reader converted the functions its joints use; one that only moving points use
+// is converted here, once. A function a joint uses for a rotation (y in degrees)
+// cannot also be a point's coordinate.
+void convert_moving_point_functions(Model& model, Dialect dialect,
+                                    const std::vector<MuscleFileParser::MovingUse>& uses) {
+  std::set<int> used_by_joints;
+  std::map<int, bool> rotation_dof;  // function -> used for a rotation
+  for (const Joint& joint : model.joints) {
+    for (int dof = 0; dof < kDofCount; ++dof) {
+      for (const DofTerm& term : joint.dofs[dof].terms) {
+        if (term.kind != DofTerm::Kind::Function) continue;
+        used_by_joints.insert(term.function);
+        rotation_dof[term.function] = rotation_dof[term.function] || Joint::is_rotation(dof);
+      }
+    }
+  }
+  std::map<int, CoordinateKind> converted;
+  for (const auto& use : uses) {
+    const int f = use.motion.function;
+    const CoordinateKind kind = model.coordinates[use.motion.coordinate].kind;
+    if (rotation_dof[f]) {
+      throw ParseError(use.where, "function " + model.functions[f].name +
+                                      " turns a joint (an angle), so it cannot also give a "
+                                      "moving point's coordinate (a length)");
+    }
+    if (const auto done = converted.find(f); done != converted.end()) {
+      if (done->second != kind) {
+        throw ParseError(use.where,
+                         "function " + model.functions[f].name +
+                             " is used with a rotational and a translational coordinate");
+      }
+      continue;
+    }
+    converted[f] = kind;
+    if (used_by_joints.count(f) || dialect != Dialect::Simm || kind != CoordinateKind::Rotational) {
+      continue;
+    }
+    const ScalarFunction& old = model.functions[f].curve;
+    std::vector<double> x = old.x();
+    for (double& v : x) v = degrees_to_radians(v);
+    model.functions[f].curve = ScalarFunction(old.kind(), x, old.y());
+  }
+}
+
 void parse_muscle_tokens(std::vector<Token> tokens, const std::string& file_name, Dialect dialect,
                          Model& model) {
   std::optional<Muscle> default_muscle;
   std::vector<Muscle> muscles;
-  MuscleFileParser(std::move(tokens), file_name, dialect, model).parse(default_muscle, muscles);
+  MuscleFileParser parser(std::move(tokens), file_name, dialect, model);
+  parser.parse(default_muscle, muscles);
+  convert_moving_point_functions(model, dialect, parser.moving_uses_);
   model.default_muscle = std::move(default_muscle);
   model.muscles = std::move(muscles);
   model.rebuild_groups();
