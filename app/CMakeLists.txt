@@ -14,6 +14,12 @@ add_library(reconsim_cli STATIC
 target_include_directories(reconsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reconsim_cli PUBLIC reconsim_io reconsim_script nlohmann_json::nlohmann_json
                       CLI11::CLI11)
+# Motions (reconsim motion, animate --motion, rs.motion): core/plot's series; plotted with the
+# render layer when it is built.
+target_sources(reconsim_cli PRIVATE cli/MotionArguments.cpp cli/MotionCommand.cpp
+               cli/LuaMotionFunctions.cpp)
+target_include_directories(reconsim_cli PRIVATE ${LUA_INCLUDE_DIR})
+target_link_libraries(reconsim_cli PUBLIC reconsim_plot)
 # Pictures (reconsim render/animate, rs.render/rs.animate) and plots (rs.plot,
 # rs.plot_data) with the render layer.
 if(TARGET reconsim_render)

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cli/Commands.h"
+#include "cli/LuaMotionFunctions.h"
 #ifdef RECONSIM_HAVE_RENDER
 #include "cli/LuaRenderFunctions.h"
 #include "render/OsteotomyBones.h"
@@ -38,6 +39,8 @@ int main(int argc, char** argv) {
   reconsim::add_eval_command(app, status);
   reconsim::add_sweep_command(app, status);
   reconsim::add_run_command(app, status);
+  reconsim::add_motion_command(app, status);
+  reconsim::add_motion_lua_functions();
 #ifdef RECONSIM_HAVE_RENDER
   // Osteotomies cut the bone surfaces too, in scripts and in the host.
   reconsim::render::install_osteotomy_bone_cutter();

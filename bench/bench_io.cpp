@@ -1,15 +1,22 @@
 // bench_io: reading SIMM files.
 //   BM_ReadDefaultModel   the shipped 1990 model, joint and muscle file (target < 5 ms)
 //   BM_ReadLargeMuscleFile a generated muscle file of about 20 MB   (target >= 20 MB/s)
+//   BM_WalkThroughShippedModel OpenSim's walk (211 frames, ../shared/data) through the shipped
+//                          model's right leg: every muscle's length and moment arms per frame
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
+#include "io/CoordinateMapping.h"
 #include "io/JointFileReader.h"
 #include "io/ModelReader.h"
+#include "io/MotionFile.h"
 #include "io/MuscleFileReader.h"
+#include "model/Kinematics.h"
+#include "model/MusclePath.h"
 
 namespace {
 
@@ -63,6 +70,47 @@ void BM_ReadLargeMuscleFile(benchmark::State& state) {
   std::filesystem::remove(path);
 }
 BENCHMARK(BM_ReadLargeMuscleFile)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// What `reconsim motion MODEL walk.mot --quantity mt_length` and a moment-arm plot along the
+// walk cost: per frame the mapped coordinates are set, the kinematics and partial velocities
+// updated, and each muscle's length and moment arms about every coordinate found in one pass
+// along its path. Reading the motion is outside the loop (BM_ReadDefaultModel-like reads are
+// measured above).
+void BM_WalkThroughShippedModel(benchmark::State& state) {
+  const std::string walk =
+      std::string(RECONSIM_SOURCE_DIR) + "/../shared/data/opensim-models/subject01_walk1_ik.mot";
+  if (!std::filesystem::exists(walk)) {
+    state.SkipWithError(("no " + walk).c_str());
+    return;
+  }
+  const reconsim::LoadedModel loaded = reconsim::load_model(kModel);
+  const reconsim::Model& model = loaded.model;
+  const reconsim::Motion motion = reconsim::read_motion(walk);
+  const reconsim::ResolvedMapping mapping =
+      reconsim::resolve_mapping(reconsim::opensim_gait_to_lower_limb_1990(), model, motion);
+  reconsim::State pose(model);
+  const std::size_t coordinates = model.coordinates.size();
+  std::vector<double> arms(model.muscles.size() * coordinates);
+  std::vector<double> lengths(model.muscles.size());
+  for (auto _ : state) {
+    for (std::size_t f = 0; f < motion.frame_count(); ++f) {
+      reconsim::apply_motion_frame(model, motion, mapping, f, pose);
+      reconsim::update_kinematics(model, pose);
+      reconsim::update_velocities(model, pose);
+      for (std::size_t m = 0; m < model.muscles.size(); ++m) {
+        lengths[m] = reconsim::length_and_moment_arms(model, static_cast<int>(m), pose,
+                                                      arms.data() + m * coordinates);
+      }
+      benchmark::DoNotOptimize(lengths.data());
+      benchmark::DoNotOptimize(arms.data());
+    }
+  }
+  state.counters["frames"] = static_cast<double>(motion.frame_count());
+  state.counters["muscles"] = static_cast<double>(model.muscles.size());
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) *
+                          static_cast<int64_t>(motion.frame_count()));
+}
+BENCHMARK(BM_WalkThroughShippedModel)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

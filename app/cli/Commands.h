@@ -12,6 +12,7 @@ void add_convert_command(CLI::App& app, int& status);
 void add_eval_command(CLI::App& app, int& status);
 void add_sweep_command(CLI::App& app, int& status);
 void add_run_command(CLI::App& app, int& status);
+void add_motion_command(CLI::App& app, int& status);
 // With the render layer (RECONSIM_HAVE_RENDER):
 void add_render_command(CLI::App& app, int& status);
 void add_animate_command(CLI::App& app, int& status);

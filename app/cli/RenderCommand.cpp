@@ -1,12 +1,18 @@
 // `reconsim render` and `reconsim animate`: pictures of a model without a display
 // (the render layer starts a private Xvfb when DISPLAY is unset).
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
 #include "cli/Commands.h"
 #include "cli/ModelArguments.h"
+#include "cli/MotionArguments.h"
 #include "cli/ResourcePaths.h"
+#include "io/CoordinateMapping.h"
 #include "io/ModelReader.h"
+#include "io/MotionFile.h"
+#include "render/PoseSequence.h"
 #include "render/Render.h"
 
 namespace reconsim {
@@ -143,10 +149,53 @@ void add_render_command(CLI::App& app, int& status) {
   });
 }
 
+namespace {
+
+// `animate --motion`: every --every'th frame of the motion, posed through the mapping, the
+// coordinates the motion does not drive as --pose sets them.
+render::RenderResult animate_motion(const PosedModel& posed, const render::RenderOptions& options,
+                                    const std::string& motion_path,
+                                    const std::string& mapping_path, int every, int fps,
+                                    bool fps_given, const std::string& format,
+                                    const std::string& out) {
+  if (every < 1) throw std::invalid_argument("--every must be 1 or more");
+  const Model& model = posed.loaded.model;
+  const Motion motion = read_motion(motion_path);
+  const ResolvedMapping mapping =
+      resolve_mapping(choose_mapping(model, motion, mapping_path), model, motion);
+  for (const std::string& w : mapping_warnings(mapping, motion_path)) std::cerr << w << "\n";
+  for (const std::string& w :
+       clamping_warnings(mapping_coordinate_names(model, mapping),
+                         clamped_frame_counts(model, motion, mapping), motion.frame_count())) {
+    std::cerr << w << "\n";
+  }
+  std::vector<State> poses;
+  for (std::size_t f = 0; f < motion.frame_count(); f += static_cast<std::size_t>(every)) {
+    State pose = posed.state;
+    apply_motion_frame(model, motion, mapping, f, pose);
+    poses.push_back(std::move(pose));
+  }
+  render::PoseSequenceOptions sequence;
+  sequence.format = format;
+  sequence.frames_per_second = fps;
+  // A movie plays in real time unless --fps says otherwise: the motion's frame rate over
+  // the frames skipped.
+  if (!fps_given && motion.frame_count() > 1) {
+    const double step = (motion.time.back() - motion.time.front()) /
+                        static_cast<double>(motion.frame_count() - 1) * every;
+    sequence.frames_per_second =
+        std::max(1, std::min(240, static_cast<int>(std::lround(1.0 / step))));
+  }
+  return render::render_pose_sequence(model, poses, posed.folder, options, sequence, out);
+}
+
+}  // namespace
+
 void add_animate_command(CLI::App& app, int& status) {
   auto* command = app.add_subcommand(
       "animate",
-      "Draw a sweep of one coordinate as numbered PNG frames or an Ogg Theora movie");
+      "Draw a sweep of one coordinate, or a recorded motion (--motion), as numbered PNG "
+      "frames or an Ogg Theora movie");
   auto a = std::make_shared<PictureArguments>();
   auto coordinate = std::make_shared<std::string>();
   auto from = std::make_shared<double>(0.0);
@@ -154,22 +203,46 @@ void add_animate_command(CLI::App& app, int& status) {
   auto frames = std::make_shared<int>(30);
   auto format = std::make_shared<std::string>();
   auto fps = std::make_shared<int>(25);
+  auto motion = std::make_shared<std::string>();
+  auto mapping = std::make_shared<std::string>();
+  auto every = std::make_shared<int>(1);
   add_picture_options(command, *a);
-  command->add_option("--coord", *coordinate, "the coordinate to sweep, e.g. knee_angle")
-      ->required();
-  command->add_option("--from", *from, "first value (degrees or metres)")->required();
-  command->add_option("--to", *to, "last value (degrees or metres)")->required();
+  auto* coord_option =
+      command->add_option("--coord", *coordinate, "the coordinate to sweep, e.g. knee_angle");
+  auto* from_option = command->add_option("--from", *from, "first value (degrees or metres)");
+  auto* to_option = command->add_option("--to", *to, "last value (degrees or metres)");
+  auto* motion_option = command->add_option(
+      "--motion", *motion, "play a recorded motion (.mot/.sto) instead of a sweep");
+  motion_option->excludes(coord_option)->excludes(from_option)->excludes(to_option);
+  command->add_option("--mapping", *mapping,
+                      "with --motion: the coordinate mapping file (default as `reconsim motion`)")
+      ->needs(motion_option);
+  command->add_option("--every", *every, "with --motion: draw every N-th frame (default 1)")
+      ->needs(motion_option);
   command->add_option("--frames", *frames, "number of frames (at least 2; default 30)");
   command->add_option("--format", *format,
                       "png (numbered frames in the --out folder) or ogv (a movie); default: "
                       "ogv when --out ends in .ogv, else png");
-  command->add_option("--fps", *fps, "frames per second of a movie (default 25)");
+  auto* fps_option = command->add_option(
+      "--fps", *fps, "frames per second of a movie (default 25; a motion's own rate)");
   command->add_option("--out", a->out, "a folder for PNG frames, or the .ogv file")->required();
   command->callback([=, &status] {
     try {
       const render::RenderOptions options = render_options(*a);
       PosedModel posed = load_posed(*a);
       render::validate_options(options, &posed.loaded.model);
+      const std::string chosen_format = !format->empty() ? *format
+                                        : fs::path(a->out).extension() == ".ogv" ? "ogv"
+                                                                                  : "png";
+      if (!motion->empty()) {
+        report(animate_motion(posed, options, *motion, *mapping, *every, *fps,
+                              fps_option->count() > 0, chosen_format, a->out));
+        status = 0;
+        return;
+      }
+      if (coordinate->empty() || from_option->count() == 0 || to_option->count() == 0) {
+        throw std::invalid_argument("animate: needs --coord, --from and --to, or --motion");
+      }
       const int c = require_coordinate(posed.loaded.model, *coordinate);
       const Coordinate& coord = posed.loaded.model.coordinates[c];
       render::AnimationOptions animation;
@@ -178,9 +251,7 @@ void add_animate_command(CLI::App& app, int& status) {
       animation.to = coordinate_from_user(coord, *to);
       animation.frames = *frames;
       animation.frames_per_second = *fps;
-      animation.format = !format->empty() ? *format
-                         : fs::path(a->out).extension() == ".ogv" ? "ogv"
-                                                                   : "png";
+      animation.format = chosen_format;
       report(render::render_animation(posed.loaded.model, posed.state, posed.folder, options,
                                       animation, a->out));
       status = 0;

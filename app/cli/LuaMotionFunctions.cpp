@@ -1,0 +1,300 @@
+// rs.motion{...}: core/plot's MotionSeries for Lua scripts. Curves are SI (metres, m/s) like
+// rs.plot_data's y values; coordinates are degrees (metres for translations), as Lua shows
+// every coordinate.
+#include "cli/LuaMotionFunctions.h"
+
+#include <lauxlib.h>
+#include <lua.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "cli/LuaRenderFunctions.h"
+#include "cli/ModelArguments.h"
+#include "cli/MotionArguments.h"
+#include "io/CoordinateMapping.h"
+#include "io/MotionFile.h"
+#include "plot/MotionSeries.h"
+#include "script/LuaExtensions.h"
+#ifdef RECONSIM_HAVE_RENDER
+#include "render/PlotFiles.h"
+#endif
+
+namespace reconsim {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& n : names) text += (text.empty() ? "" : ", ") + n;
+  return text;
+}
+
+// mapping = {hip_flexion_r = "hip_flexion", mtp_angle_r = {"mtp_angle", scale = -1},
+// pelvis_tx = false, knee_angle_r = {coordinate = "knee_angle", offset = 5, optional = true}}:
+// the entries of a mapping file keyed by column, applied in the columns' sorted order.
+CoordinateMapping mapping_from_table(lua_State* L, int index) {
+  index = lua_absindex(L, index);
+  CoordinateMapping mapping;
+  mapping.name = "rs.motion mapping";
+  std::vector<std::string> columns;
+  lua_pushnil(L);
+  while (lua_next(L, index) != 0) {
+    lua_pop(L, 1);
+    if (lua_type(L, -1) != LUA_TSTRING) {
+      lua_pop(L, 1);
+      throw std::invalid_argument("rs.motion: mapping's keys must be motion column names");
+    }
+    columns.emplace_back(lua_tostring(L, -1));
+  }
+  std::sort(columns.begin(), columns.end());
+  for (const std::string& column : columns) {
+    const std::string where = "rs.motion: mapping." + column;
+    CoordinateMapEntry entry;
+    entry.column = column;
+    entry.where.file = FileName(where);
+    lua_getfield(L, index, column.c_str());
+    const int type = lua_type(L, -1);
+    if (type == LUA_TSTRING) {
+      entry.coordinate = lua_tostring(L, -1);
+      if (entry.coordinate == "ignore") entry.coordinate.clear();
+    } else if (type == LUA_TBOOLEAN && !lua_toboolean(L, -1)) {
+      // false: ignore the column
+    } else if (type == LUA_TTABLE) {
+      const int item = lua_gettop(L);
+      auto field = [&](const char* key) { return lua_getfield(L, item, key); };
+      const int first = lua_geti(L, item, 1);
+      lua_pop(L, 1);
+      const int named = field("coordinate");
+      lua_pop(L, 1);
+      if (first == LUA_TSTRING && named == LUA_TNIL) {
+        lua_geti(L, item, 1);
+      } else if (named == LUA_TSTRING && first == LUA_TNIL) {
+        field("coordinate");
+      } else {
+        lua_settop(L, item - 1);
+        throw std::invalid_argument(where +
+                                    " must name its coordinate once: {\"NAME\", ...} or "
+                                    "{coordinate = \"NAME\", ...}");
+      }
+      entry.coordinate = lua_tostring(L, -1);
+      lua_pop(L, 1);
+      if (entry.coordinate == "ignore") entry.coordinate.clear();
+      const auto number = [&](const char* key, double& value) {
+        const int t = field(key);
+        if (t == LUA_TNUMBER) {
+          value = lua_tonumber(L, -1);
+        } else if (t != LUA_TNIL) {
+          lua_settop(L, item - 1);
+          throw std::invalid_argument(where + "." + key + " must be a number");
+        }
+        lua_pop(L, 1);
+      };
+      number("scale", entry.scale);
+      number("offset", entry.offset);
+      if (!std::isfinite(entry.scale) || entry.scale == 0 || !std::isfinite(entry.offset)) {
+        lua_settop(L, item - 1);
+        throw std::invalid_argument(where +
+                                    ": scale must be a finite number other than 0 and "
+                                    "offset a finite number");
+      }
+      const int t = field("optional");
+      if (t == LUA_TBOOLEAN) {
+        entry.optional = lua_toboolean(L, -1);
+      } else if (t != LUA_TNIL) {
+        lua_settop(L, item - 1);
+        throw std::invalid_argument(where + ".optional must be true or false");
+      }
+      lua_pop(L, 1);
+      lua_pushnil(L);
+      while (lua_next(L, item) != 0) {
+        lua_pop(L, 1);
+        const bool known =
+            (lua_type(L, -1) == LUA_TNUMBER && lua_tointeger(L, -1) == 1) ||
+            (lua_type(L, -1) == LUA_TSTRING &&
+             std::set<std::string>{"coordinate", "scale", "offset", "optional"}.count(
+                 lua_tostring(L, -1)));
+        if (!known) {
+          const std::string key = luaL_tolstring(L, -1, nullptr);
+          lua_settop(L, item - 1);
+          throw std::invalid_argument(where + ": unknown key '" + key +
+                                      "' (known: coordinate, scale, offset, optional)");
+        }
+      }
+    } else {
+      lua_pop(L, 1);
+      throw std::invalid_argument(where +
+                                  " must be a coordinate name, false (ignore) or a "
+                                  "table {coordinate =, scale =, offset =, optional =}");
+    }
+    lua_pop(L, 1);
+    mapping.entries.push_back(std::move(entry));
+  }
+  return mapping;
+}
+
+void push_numbers(lua_State* L, const std::vector<double>& values) {
+  lua_createtable(L, static_cast<int>(values.size()), 0);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    lua_pushnumber(L, values[i]);
+    lua_seti(L, -2, static_cast<lua_Integer>(i + 1));
+  }
+}
+
+void push_strings(lua_State* L, const std::vector<std::string>& values) {
+  lua_createtable(L, static_cast<int>(values.size()), 0);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    lua_pushstring(L, values[i].c_str());
+    lua_seti(L, -2, static_cast<lua_Integer>(i + 1));
+  }
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  const std::string temporary = path + ".part";
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    out << text;
+    out.flush();
+    if (!out) {
+      std::error_code ignored;
+      fs::remove(temporary, ignored);
+      throw std::runtime_error(path + ": error: cannot write the file");
+    }
+  }
+  std::error_code error;
+  fs::rename(temporary, path, error);
+  if (error) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw std::runtime_error(path + ": error: cannot write the file: " + error.message());
+  }
+}
+
+int lua_motion(lua_State* L) {
+  const LuaArgumentTable args(L, "rs.motion",
+                              {"model", "file", "quantity", "muscles", "mapping", "moment_coord",
+                               "csv", "sto", "plot", "width", "height", "quiet"});
+  const LuaModelView view = args.model();
+  const Model& model = *view.model;
+  if (!args.has("file")) throw std::invalid_argument("rs.motion: needs file = \"walk.mot\"");
+  const std::string file = lua_readable_path(L, args.string("file", ""));
+  const std::string quantity_name = args.string("quantity", "mt_length");
+  const std::optional<MotionQuantity> quantity = parse_motion_quantity(quantity_name);
+  if (!quantity) {
+    throw std::invalid_argument("rs.motion: unknown quantity '" + quantity_name +
+                                "' (known: " + joined(motion_quantity_names()) + ")");
+  }
+  // The outputs are checked against the sandbox before any work.
+  const std::string csv = args.has("csv") ? lua_writable_path(L, args.string("csv", "")) : "";
+  const std::string sto = args.has("sto") ? lua_writable_path(L, args.string("sto", "")) : "";
+  const std::string plot = args.has("plot") ? lua_writable_path(L, args.string("plot", "")) : "";
+#ifdef RECONSIM_HAVE_RENDER
+  render::PlotFileOptions plot_file;
+  plot_file.path = plot;
+  plot_file.width = args.integer("width", plot_file.width);
+  plot_file.height = args.integer("height", plot_file.height);
+  if (!plot.empty()) render::validate_plot_file_options(plot_file);
+#else
+  if (!plot.empty()) {
+    throw std::invalid_argument("rs.motion: plot = needs the render layer, which this build lacks");
+  }
+#endif
+  const bool quiet = args.boolean("quiet", false);
+
+  const Motion motion = read_motion(file);
+  CoordinateMapping mapping;
+  if (lua_getfield(L, 1, "mapping") == LUA_TTABLE) {
+    try {
+      mapping = mapping_from_table(L, -1);
+    } catch (...) {
+      lua_pop(L, 1);
+      throw;
+    }
+    lua_pop(L, 1);
+  } else {
+    lua_pop(L, 1);
+    const std::string path =
+        args.has("mapping") ? lua_readable_path(L, args.string("mapping", "")) : "";
+    mapping = choose_mapping(model, motion, path);
+  }
+  const ResolvedMapping resolved = resolve_mapping(mapping, model, motion);
+  MotionSeriesSpec spec;
+  spec.quantity = *quantity;
+  spec.muscles = args.strings("muscles");
+  if (spec.muscles.size() == 1 && spec.muscles.front() == "all") spec.muscles.clear();
+  spec.moment_coordinate = args.string("moment_coord", "");
+  MotionSeries series;
+  try {
+    series = compute_motion_series(model, *view.pose, motion, resolved, spec);
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(std::string("rs.motion: ") + error.what());
+  }
+  if (!quiet) {
+    std::vector<std::string> warnings = mapping_warnings(resolved, file);
+    for (const std::string& w :
+         clamping_warnings(series.coordinates, series.clamped_frames, series.time.size())) {
+      warnings.push_back(w);
+    }
+    for (const std::string& w : warnings) lua_writestringerror("%s\n", w.c_str());
+  }
+  if (!csv.empty()) write_text(csv, motion_series_csv(series));
+  if (!sto.empty()) write_sto(motion_series_to_motion(series), sto);
+#ifdef RECONSIM_HAVE_RENDER
+  if (!plot.empty()) {
+    if (fs::path(plot).extension() != ".csv") ensure_render_display();
+    render::write_plot(motion_plot_data(series, file), plot_file);
+  }
+#endif
+
+  // {time =, curves = {NAME = {...}}, muscles = {...}, quantity =, unit =,
+  //  coordinates = {NAME = {...}}, clamped = {NAME = frames}}
+  lua_createtable(L, 0, 7);
+  push_numbers(L, series.time);
+  lua_setfield(L, -2, "time");
+  lua_createtable(L, 0, static_cast<int>(series.labels.size()));
+  for (std::size_t c = 0; c < series.labels.size(); ++c) {
+    push_numbers(L, series.values[c]);
+    lua_setfield(L, -2, series.labels[c].c_str());
+  }
+  lua_setfield(L, -2, "curves");
+  push_strings(L, series.labels);
+  lua_setfield(L, -2, "muscles");
+  lua_pushstring(L, series.quantity.c_str());
+  lua_setfield(L, -2, "quantity");
+  lua_pushstring(L, series.unit.c_str());
+  lua_setfield(L, -2, "unit");
+  lua_createtable(L, 0, static_cast<int>(series.coordinates.size()));
+  for (std::size_t k = 0; k < series.coordinates.size(); ++k) {
+    const Coordinate& c = model.coordinates[model.find_coordinate(series.coordinates[k])];
+    std::vector<double> user(series.coordinate_values[k].size());
+    for (std::size_t f = 0; f < user.size(); ++f) {
+      user[f] = coordinate_to_user(c, series.coordinate_values[k][f]);
+    }
+    push_numbers(L, user);
+    lua_setfield(L, -2, series.coordinates[k].c_str());
+  }
+  lua_setfield(L, -2, "coordinates");
+  lua_createtable(L, 0, static_cast<int>(series.coordinates.size()));
+  for (std::size_t k = 0; k < series.coordinates.size(); ++k) {
+    lua_pushinteger(L, series.clamped_frames[k]);
+    lua_setfield(L, -2, series.coordinates[k].c_str());
+  }
+  lua_setfield(L, -2, "clamped");
+  return 1;
+}
+
+}  // namespace
+
+void add_motion_lua_functions() {
+  add_lua_module_function("motion", protect_lua_call<lua_motion>);
+}
+
+}  // namespace reconsim

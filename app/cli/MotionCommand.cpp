@@ -1,0 +1,205 @@
+// `reconsim motion`: a quantity of the muscles along a recorded motion (section 7.3: the
+// muscle-tendon lengths of a walk), as CSV, an OpenSim storage and a plot over time.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "cli/Commands.h"
+#include "cli/ModelArguments.h"
+#include "cli/MotionArguments.h"
+#include "cli/ResourcePaths.h"
+#include "io/ModelReader.h"
+#ifdef RECONSIM_HAVE_RENDER
+#include "render/PlotFiles.h"
+#endif
+
+namespace reconsim {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& n : names) text += (text.empty() ? "" : ", ") + n;
+  return text;
+}
+
+bool is_motion_file(const std::string& path) {
+  const std::string ext = fs::path(path).extension().string();
+  return ext == ".mot" || ext == ".sto";
+}
+
+// Through a temporary file and a rename, like every other writer: a failed write never
+// leaves half a file over an existing one.
+void write_text(const std::string& path, const std::string& text) {
+  const std::string temporary = path + ".part" + std::to_string(::getpid());
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    out << text;
+    out.flush();
+    if (!out) {
+      std::error_code ignored;
+      fs::remove(temporary, ignored);
+      throw std::runtime_error(path + ": error: cannot write the file");
+    }
+  }
+  std::error_code error;
+  fs::rename(temporary, path, error);
+  if (error) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw std::runtime_error(path + ": error: cannot write the file: " + error.message());
+  }
+}
+
+#ifdef RECONSIM_HAVE_RENDER
+void parse_size(const std::string& size, int& width, int& height) {
+  const auto x = size.find('x');
+  std::size_t used_w = 0, used_h = 0;
+  try {
+    if (x == std::string::npos) throw std::invalid_argument("no x");
+    width = std::stoi(size.substr(0, x), &used_w);
+    height = std::stoi(size.substr(x + 1), &used_h);
+  } catch (const std::exception&) {
+    used_w = 0;
+  }
+  if (x == std::string::npos || used_w != x || used_h != size.size() - x - 1) {
+    throw std::invalid_argument("--size '" + size + "' is not WIDTHxHEIGHT, e.g. 1600x1200");
+  }
+}
+#endif
+
+}  // namespace
+
+void add_motion_command(CLI::App& app, int& status) {
+  auto* command = app.add_subcommand(
+      "motion",
+      "A quantity of the muscles along a recorded motion (.mot/.sto): CSV, .sto and a plot");
+  struct Options {
+    std::string model_path, motion_path, muscle_file, quantity = "mt_length", muscles = "all";
+    std::string mapping, pose, moment_coordinate, csv, sto, size = "800x600";
+    std::vector<std::string> plots;
+    bool print_mapping = false;
+  };
+  auto o = std::make_shared<Options>();
+  command->add_option("MODEL", o->model_path,
+                      "a .jnt file or a model folder (with only a motion given: the shipped "
+                      "model)");
+  command->add_option("MOTION", o->motion_path, "the motion, an OpenSim .mot or .sto file");
+  command->add_option("--muscle-file", o->muscle_file,
+                      "the muscle file, if not beside the joint file");
+  command->add_option("--quantity", o->quantity,
+                      "one of: " + joined(motion_quantity_names()) + " (default mt_length)");
+  command->add_option("--muscles", o->muscles, "muscle names, comma-separated, or all (default)");
+  command->add_option("--moment-coord", o->moment_coordinate,
+                      "the coordinate of moment arms and moments");
+  command->add_option("--mapping", o->mapping,
+                      "a coordinate mapping file (default: by name, or the built-in OpenSim "
+                      "gait mapping when the model has none of the motion's names)");
+  command->add_flag("--print-mapping", o->print_mapping,
+                    "print the built-in OpenSim gait -> 1990 lower limb mapping, to edit");
+  command->add_option("--pose", o->pose,
+                      "the coordinates the motion does not drive, e.g. subtalar_angle=5");
+  command->add_option("--csv", o->csv, "write the curves as CSV (time, then one column each)");
+  command->add_option("--sto", o->sto, "write the curves as an OpenSim storage (.sto)");
+  command->add_option("--plot", o->plots, "draw the curves over time: .png, .svg or .pdf")
+      ->take_all();
+  command->add_option("--size", o->size, "plot size WIDTHxHEIGHT (default 800x600)");
+  command->callback([o, &status] {
+    try {
+      if (o->print_mapping) {
+        std::cout << opensim_gait_to_lower_limb_1990_text();
+        status = 0;
+        return;
+      }
+      // `reconsim motion walk.mot`: the shipped model.
+      if (o->motion_path.empty() && is_motion_file(o->model_path)) {
+        o->motion_path = o->model_path;
+        o->model_path.clear();
+      }
+      if (o->motion_path.empty()) throw std::invalid_argument("motion: name the motion file");
+      const std::optional<MotionQuantity> quantity = parse_motion_quantity(o->quantity);
+      if (!quantity) {
+        throw std::invalid_argument("unknown quantity '" + o->quantity + "'; use one of " +
+                                    joined(motion_quantity_names()));
+      }
+      // Check the plot options before the work, so that a typo costs nothing.
+#ifdef RECONSIM_HAVE_RENDER
+      std::vector<render::PlotFileOptions> plots;
+      for (const std::string& path : o->plots) {
+        render::PlotFileOptions file;
+        file.path = path;
+        parse_size(o->size, file.width, file.height);
+        render::validate_plot_file_options(file);
+        plots.push_back(file);
+      }
+#else
+      const std::vector<std::string>& plots = o->plots;
+      if (!plots.empty()) {
+        throw std::invalid_argument("--plot needs the render layer, which this build lacks");
+      }
+#endif
+
+      const LoadedModel loaded =
+          load_model(o->model_path.empty() ? default_model_path() : o->model_path, o->muscle_file);
+      for (const std::string& warning : loaded.warnings) std::cerr << warning << "\n";
+      const Model& model = loaded.model;
+      const Motion motion = read_motion(o->motion_path);
+      const CoordinateMapping mapping = choose_mapping(model, motion, o->mapping);
+      const ResolvedMapping resolved = resolve_mapping(mapping, model, motion);
+      for (const std::string& w : mapping_warnings(resolved, o->motion_path)) {
+        std::cerr << w << "\n";
+      }
+      State pose(model);
+      apply_pose(model, o->pose, pose);
+      const bool about_a_coordinate =
+          quantity->kind == MotionQuantity::Kind::Engine &&
+          (quantity->engine == Quantity::MomentArm || quantity->engine == Quantity::Moment ||
+           quantity->engine == Quantity::ActiveMoment);
+      if (about_a_coordinate && o->moment_coordinate.empty()) {
+        throw std::invalid_argument(o->quantity +
+                                    " needs the coordinate it is about: --moment-coord NAME");
+      }
+      MotionSeriesSpec spec;
+      spec.quantity = *quantity;
+      spec.muscles = split_muscle_names(o->muscles);
+      spec.moment_coordinate = o->moment_coordinate;
+      const MotionSeries series = compute_motion_series(model, pose, motion, resolved, spec);
+      for (const std::string& w :
+           clamping_warnings(series.coordinates, series.clamped_frames, series.time.size())) {
+        std::cerr << w << "\n";
+      }
+
+      if (o->csv.empty() && o->sto.empty() && plots.empty()) {
+        std::cout << motion_series_csv(series);
+        status = 0;
+        return;
+      }
+      if (!o->csv.empty()) {
+        write_text(o->csv, motion_series_csv(series));
+        std::cout << "wrote " << o->csv << "\n";
+      }
+      if (!o->sto.empty()) {
+        write_sto(motion_series_to_motion(series), o->sto);
+        std::cout << "wrote " << o->sto << "\n";
+      }
+#ifdef RECONSIM_HAVE_RENDER
+      if (!plots.empty()) {
+        render::write_plots(motion_plot_data(series, o->motion_path), plots);
+        for (const auto& file : plots) std::cout << "wrote " << file.path << "\n";
+      }
+#endif
+      status = 0;
+    } catch (const std::exception& error) {
+      print_error(error);
+      status = 1;
+    }
+  });
+}
+
+}  // namespace reconsim
