@@ -7,6 +7,7 @@ RECONSIM_PACKAGES=(
   libeigen3-dev nlohmann-json3-dev libcli11-dev liblua5.4-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libvtk9-dev xvfb xauth
+  libpugixml-dev  # OpenSim's .osim models are XML
   poppler-utils  # pdftotext: the plot tests read the labels back from the PDF
   qtbase5-dev libqt5svg5-dev libvtk9-qt-dev
 )

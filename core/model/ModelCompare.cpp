@@ -204,6 +204,20 @@ class Comparer {
         number(pw + " range min", px.ranges[r].min, py.ranges[r].min);
         number(pw + " range max", px.ranges[r].max, py.ranges[r].max);
       }
+      // A moving point's functions are compared by name, like a joint's (the
+      // functions themselves are compared with the model's functions).
+      for (int axis = 0; axis < 3; ++axis) {
+        const auto& mx = px.moving[axis];
+        const auto& my = py.moving[axis];
+        const std::string mw = pw + " " + "xyz"[axis] + " motion";
+        if (mx.has_value() != my.has_value()) {
+          differ(mw + ": " + (mx ? "moving" : "fixed") + " vs " + (my ? "moving" : "fixed"));
+        } else if (mx) {
+          text(mw + " function", a_.functions[mx->function].name, b_.functions[my->function].name);
+          text(mw + " coordinate", mapped(a_.coordinates[mx->coordinate].name),
+               b_.coordinates[my->coordinate].name);
+        }
+      }
     }
     if (x.groups != y.groups) differ(where + ": groups differ");
     flag(where + " tenotomized", x.tenotomized, y.tenotomized);

@@ -20,8 +20,7 @@ bool is_vtk_format(const std::string& path) {
   std::string extension = std::filesystem::path(path).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension == ".vtp" || extension == ".stl" || extension == ".obj" ||
-         extension == ".ply";
+  return extension == ".vtp" || extension == ".stl" || extension == ".obj" || extension == ".ply";
 }
 
 // The mesh as the file holds it: SIMM files exactly as written (the viewer's
@@ -36,8 +35,7 @@ BoneMesh read_bone(const std::string& path) {
 std::optional<SegmentBoneCut> cut_segment_bones(const Model& model, int segment,
                                                 const Eigen::Vector3d& point,
                                                 const Eigen::Vector3d& normal) {
-  const std::vector<std::string> folders =
-      geometry_search_path(model.folder, model.bone_path, {});
+  const std::vector<std::string> folders = geometry_search_path(model.folder, model.bone_path, {});
   std::vector<BoneMesh> meshes;
   for (const std::string& bone : model.segments.at(segment).bone_files) {
     if (const auto made = model.made_bones.find(bone); made != model.made_bones.end()) {
@@ -56,14 +54,16 @@ std::optional<SegmentBoneCut> cut_segment_bones(const Model& model, int segment,
   try {
     cut = cut_bones(meshes, point, normal);
   } catch (const std::exception& error) {
-    throw std::invalid_argument("cannot cut the bones of segment " +
-                                model.segments[segment].name + ": " + error.what() +
+    throw std::invalid_argument("cannot cut the bones of segment " + model.segments[segment].name +
+                                ": " + error.what() +
                                 " (bones = false moves the muscles and joints without "
                                 "cutting the bones)");
   }
   return SegmentBoneCut{std::move(cut.below), std::move(cut.above)};
 }
 
-void install_osteotomy_bone_cutter() { set_segment_bone_cutter(cut_segment_bones); }
+void install_osteotomy_bone_cutter() {
+  set_segment_bone_cutter(cut_segment_bones);
+}
 
 }  // namespace reconsim::render

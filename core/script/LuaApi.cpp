@@ -6,6 +6,7 @@
 
 #include "io/ModelReader.h"
 #include "io/ModelWriter.h"
+#include "io/OsimWriter.h"
 #include "model/Sweep.h"
 #include "script/LuaBinding.h"
 #include "script/LuaExtensions.h"
@@ -259,6 +260,12 @@ int model_save(lua_State* L) {
   return 0;
 }
 
+int model_save_osim(lua_State* L) {
+  ScriptModel& m = *check_model(L, 1);
+  export_osim(m.model(), ScriptSandbox::of(L).writable(luaL_checkstring(L, 2)), /*overwrite=*/true);
+  return 0;
+}
+
 int model_tostring(lua_State* L) {
   const Model& model = check_model(L, 1)->model();
   lua_pushfstring(L, "reconsim.Model(%s: %d muscles)",
@@ -401,6 +408,7 @@ const luaL_Reg kModelMethods[] = {
     {"moment", protect<model_moment>},
     {"sweep", protect<model_sweep>},
     {"save", protect<model_save>},
+    {"save_osim", protect<model_save_osim>},
     {"lengthen_tendon", protect<model_lengthen_tendon>},
     {"shorten_tendon", protect<model_shorten_tendon>},
     {"lengthen_tendon_percent", protect<model_lengthen_tendon_percent>},

@@ -11,8 +11,12 @@ SegmentBoneCutter& registered() {
 }
 }  // namespace
 
-void set_segment_bone_cutter(SegmentBoneCutter cutter) { registered() = std::move(cutter); }
+void set_segment_bone_cutter(SegmentBoneCutter cutter) {
+  registered() = std::move(cutter);
+}
 
-const SegmentBoneCutter& segment_bone_cutter() { return registered(); }
+const SegmentBoneCutter& segment_bone_cutter() {
+  return registered();
+}
 
 }  // namespace reconsim

@@ -75,8 +75,8 @@ TEST(MovingPoints, LengthChangesWithTheFunctionAndOnlyTheMovingMuscles) {
       EXPECT_EQ(la, lb) << name;
     }
   }
-  EXPECT_TRUE(muscle_depends_on(moving, moving.find_muscle("RF"),
-                                moving.find_coordinate("knee_angle"), b));
+  EXPECT_TRUE(
+      muscle_depends_on(moving, moving.find_muscle("RF"), moving.find_coordinate("knee_angle"), b));
 }
 
 // A via point switching on or off within `margin`: the length has a kink there.
@@ -101,8 +101,8 @@ TEST(MovingPoints, MomentArmsEqualMinusTheDerivativeOfLengthAtRandomPoses) {
   for (int pose = 0; pose < 200; ++pose) {
     for (int c = 0; c < n; ++c) {
       const Coordinate& k = model.coordinates[c];
-      state.q[c] = std::uniform_real_distribution<double>(k.range_min + 3 * h,
-                                                          k.range_max - 3 * h)(rng);
+      state.q[c] =
+          std::uniform_real_distribution<double>(k.range_min + 3 * h, k.range_max - 3 * h)(rng);
     }
     for (const char* name : {"RF", "BIFEMSH"}) {
       const int m = model.find_muscle(name);

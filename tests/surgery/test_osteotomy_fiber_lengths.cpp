@@ -7,11 +7,11 @@
 
 #include <cmath>
 
-#include "surgery/SurgeryFixture.h"
 #include "model/Kinematics.h"
 #include "model/ModelCompare.h"
 #include "model/MusclePath.h"
 #include "model/MuscleTendon.h"
+#include "surgery/SurgeryFixture.h"
 #include "surgery/SurgerySession.h"
 
 namespace reconsim {
