@@ -9,11 +9,14 @@ target_precompile_headers(reconsim_model PRIVATE <Eigen/Dense> <vector> <string>
 # inlines the solver's curve look-ups; about 15% on bench_engine.
 target_compile_options(reconsim_model PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O3>)
 
-# reconsim_io: SIMM joint, muscle and bone files (uses the model only).
+# reconsim_io: SIMM joint, muscle and bone files and OpenSim models (uses the model only).
 file(GLOB RECONSIM_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
 add_library(reconsim_io ${RECONSIM_IO_SOURCES})
 target_include_directories(reconsim_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reconsim_io PUBLIC reconsim_model)
+# OpenSim's .osim files are XML: read with pugixml (Debian's libpugixml-dev).
+find_package(pugixml REQUIRED)
+target_link_libraries(reconsim_io PRIVATE pugixml::pugixml)
 target_precompile_headers(reconsim_io REUSE_FROM reconsim_model)
 
 # reconsim_surgery: undoable operations on a model and the procedure log (model only).
