@@ -15,6 +15,7 @@ void add_run_command(CLI::App& app, int& status) {
     double timeout = 60.0;
     double max_memory_mb = 1024.0;
     std::vector<std::string> arguments;
+    std::vector<std::string> read;
   };
   auto o = std::make_shared<Options>();
   command->add_option("SCRIPT", o->script, "the Lua script")->required();
@@ -23,6 +24,9 @@ void add_run_command(CLI::App& app, int& status) {
       ->check(CLI::PositiveNumber);
   command->add_option("--max-memory", o->max_memory_mb, "the script's memory limit in MB")
       ->check(CLI::PositiveNumber);
+  command->add_option("--read", o->read,
+                      "a folder the script may also read below (repeatable), e.g. motion data")
+      ->check(CLI::ExistingDirectory);
   command->add_option("ARGS", o->arguments, "after --: the script's arguments (its arg table)");
   command->callback([o, &status] {
     ScriptOptions options;
@@ -32,6 +36,9 @@ void add_run_command(CLI::App& app, int& status) {
     options.arguments = o->arguments;
     options.default_model = default_model_path();
     options.read_dirs = {(std::filesystem::path(resource_dir()) / "models").string()};
+    for (const std::string& folder : o->read) {
+      options.read_dirs.push_back(std::filesystem::absolute(folder).lexically_normal().string());
+    }
     const ScriptResult result = ScriptRunner(options).run_file(o->script);
     if (!result.ok) std::cerr << result.error << "\n";
     status = result.ok ? 0 : 1;
