@@ -2,7 +2,7 @@
 // the plane: the plane is the horizontal line, the normal points up. The joint
 // origins (squares) and muscle path points (dots) of the bone are gray on the side
 // that stays and blue on the side that moves, where they are, and orange where the
-// repositioning puts them. Not a 3D widget: the model viewer is another tool.
+// repositioning puts them. The bone surfaces are OsteotomyView3D's.
 #pragma once
 
 #include <Eigen/Core>

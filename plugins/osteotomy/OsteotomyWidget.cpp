@@ -17,16 +17,22 @@
 
 #include "OsteotomyAnalysis.h"
 #include "OsteotomyPreview.h"
+#include "OsteotomyView3D.h"
+#include "io/BoneFile.h"
+#include "io/SegmentSurface.h"
 #include "model/Evaluation.h"
 #include "model/Kinematics.h"
 #include "model/Units.h"
 #include "reconsim/sdk/ModelSession.h"
+#include "surgery/Osteotomy.h"
 
 namespace reconsim::osteotomy {
 
 namespace {
 constexpr double kMillimetresPerMetre = 1000.0;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Below this (m, rad) a dragged motion is the box's rounding, not the user's.
+constexpr double kDragRounding = 1e-12;
 const char* const kAxisNames[3] = {"x", "y", "z"};
 
 QString shown(double value) {
@@ -66,6 +72,23 @@ bool readTriple(const std::array<QLineEdit*, 3>& edits, double scale, const QStr
     (*v)[k] = typed / scale;
   }
   return true;
+}
+
+bool sameText(const std::array<QLineEdit*, 3>& a, const std::array<QLineEdit*, 3>& b) {
+  for (int k = 0; k < 3; ++k) {
+    if (a[k]->text().trimmed() != b[k]->text().trimmed()) return false;
+  }
+  return true;
+}
+
+// Where the osteotomy puts a point of the moving side: x' = R (x - pivot) + pivot + t.
+Eigen::Isometry3d repositioning(const Osteotomy& op) {
+  Eigen::Isometry3d moved = Eigen::Isometry3d::Identity();
+  if (op.axis.norm() > 0.0) {
+    moved.linear() = Eigen::AngleAxisd(op.angle, op.axis.normalized()).toRotationMatrix();
+  }
+  moved.translation() = op.pivot - moved.linear() * op.pivot + op.translation;
+  return moved;
 }
 
 QString formatMoment(double value) {
@@ -123,6 +146,9 @@ OsteotomyWidget::OsteotomyWidget(sdk::ModelSession* session, QWidget* parent)
   moveGrid->addWidget(angleEdit_, 2, 1);
   addTriple(moveGrid, 3, tr("Pivot (mm)"), QStringLiteral("rotate.pivot"), pivotEdits_, move);
   layout->addWidget(move);
+
+  view3d_ = new OsteotomyView3D(this);
+  layout->addWidget(view3d_, 2);
 
   preview_ = new OsteotomyPreview(this);
   preview_->setObjectName(QStringLiteral("osteotomyPreview"));
@@ -184,8 +210,12 @@ OsteotomyWidget::OsteotomyWidget(sdk::ModelSession* session, QWidget* parent)
     if (updating_) return;
     message_->clear();
     placeDefaultPlane();
+    loadBones();
     refresh();
   });
+  connect(view3d_, &OsteotomyView3D::planeDragged, this, &OsteotomyWidget::typeDraggedPlane);
+  connect(view3d_, &OsteotomyView3D::fragmentDragged, this,
+          &OsteotomyWidget::typeDraggedFragment);
   connect(place, &QPushButton::clicked, this, [this] {
     placeDefaultPlane();
     refresh();
@@ -258,7 +288,42 @@ void OsteotomyWidget::rebuildLists() {
   } else {
     placeDefaultPlane();
   }
+  loadBones();
   refresh();
+}
+
+void OsteotomyWidget::loadBones() {
+  const int s = segmentBox_->currentIndex();
+  if (!session_->hasModel() || s < 0) {
+    view3d_->clear();
+    view3d_->setNote(QString());
+    return;
+  }
+  const Model& model = session_->model();
+  const std::vector<std::string> folders =
+      bone_folders(session_->modelFolder().toStdString(), model.bone_path);
+  std::vector<BoneMesh> bones;
+  QStringList problems;
+  for (const std::string& bone : model.segments[s].bone_files) {
+    // An osteotomy's fragments are in the model until it is saved.
+    if (const auto made = model.made_bones.find(bone); made != model.made_bones.end()) {
+      bones.push_back(*made->second);
+      continue;
+    }
+    try {
+      const std::string path = find_simm_bone_file(folders, bone);
+      if (path.empty()) {
+        problems << tr("bone file %1 not found").arg(QString::fromStdString(bone));
+        continue;
+      }
+      bones.push_back(read_bone_file(path));
+    } catch (const std::exception& error) {  // ParseError: the file and line
+      problems << QString::fromUtf8(error.what());
+    }
+  }
+  view3d_->setBones(std::move(bones));
+  view3d_->setNote(problems.isEmpty() ? QString()
+                                      : tr("Drawn without: %1").arg(problems.join("; ")));
 }
 
 void OsteotomyWidget::chooseGroup() {
@@ -345,6 +410,7 @@ void OsteotomyWidget::refresh() {
   if (!op) {
     planLabel_->setText(error);
     preview_->clear();
+    refreshView3D(op, error);
     clearEffect();
     return;
   }
@@ -357,12 +423,78 @@ void OsteotomyWidget::refresh() {
                             .arg(side.path_points)
                             .arg(side.muscles));
     preview_->setOsteotomy(session_->model(), *op);
+    refreshView3D(op, QString());
     refreshEffect(*op);
   } catch (const std::exception& e) {  // the operation's message (std::invalid_argument)
     planLabel_->setText(tr("Cannot cut: %1").arg(QString::fromUtf8(e.what())));
     preview_->clear();
+    refreshView3D(std::nullopt, planLabel_->text());
     clearEffect();
   }
+}
+
+void OsteotomyWidget::refreshView3D(const std::optional<Osteotomy>& op, const QString& whyNot) {
+  // The plane widget shows the typed plane whenever it reads, so that a plane the
+  // operation refuses can be dragged to one it accepts.
+  Eigen::Vector3d point, normal;
+  if (readTriple(pointEdits_, kMillimetresPerMetre, QString(), &point, nullptr) &&
+      readTriple(normalEdits_, 1.0, QString(), &normal, nullptr)) {
+    view3d_->setPlane(point, normal);
+  } else {
+    view3d_->setPlane(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());  // none
+  }
+  if (!op) {
+    view3d_->showUncut(whyNot);
+    return;
+  }
+  const OsteotomyPlan plan = plan_osteotomy(session_->model(), *op);  // accepted by the caller
+  view3d_->showCut(plan.moving_side > 0.0, repositioning(*op));
+}
+
+void OsteotomyWidget::typeDraggedPlane(const Eigen::Vector3d& point,
+                                       const Eigen::Vector3d& normal) {
+  // The pivot and the rotation axis go with the plane while they are on it (as the
+  // default places them: the pivot at the plane's point, the axis along its normal).
+  const bool pivotOnPlane = sameText(pivotEdits_, pointEdits_);
+  const bool axisAlongNormal = sameText(axisEdits_, normalEdits_);
+  updating_ = true;
+  setTriple(pointEdits_, point, kMillimetresPerMetre);
+  setTriple(normalEdits_, normal, 1.0);
+  if (pivotOnPlane) setTriple(pivotEdits_, point, kMillimetresPerMetre);
+  if (axisAlongNormal) setTriple(axisEdits_, normal, 1.0);
+  updating_ = false;
+  refresh();
+}
+
+void OsteotomyWidget::typeDraggedFragment(const Eigen::Isometry3d& moved) {
+  // x' = R (x - p) + p + t about the typed pivot p: R is the drag's rotation and
+  // t = x'(p) - p. The axis keeps the typed axis's sense (the angle takes the sign).
+  Eigen::Vector3d pivot, axis;
+  if (!readTriple(pivotEdits_, kMillimetresPerMetre, QString(), &pivot, nullptr)) return;
+  if (!readTriple(axisEdits_, 1.0, QString(), &axis, nullptr)) axis = Eigen::Vector3d::Zero();
+  const Eigen::Matrix3d rotation = moved.linear();
+  Eigen::Vector3d translation = moved * pivot - pivot;
+  // What a drag leaves of rounding (a box moved without turning) is no motion.
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(translation[k]) < kDragRounding) translation[k] = 0.0;
+  }
+  Eigen::AngleAxisd turn(rotation);
+  double angle = turn.angle();
+  Eigen::Vector3d unit = turn.axis();
+  if (angle < kDragRounding) {  // no turn: the axis stays as typed
+    angle = 0.0;
+    if (axis.norm() > 0.0) unit = axis.normalized();
+  }
+  if (unit.dot(axis) < 0.0) {
+    unit = -unit;
+    angle = -angle;
+  }
+  updating_ = true;
+  setTriple(translationEdits_, translation, kMillimetresPerMetre);
+  setTriple(axisEdits_, unit, 1.0);
+  angleEdit_->setText(shown(radians_to_degrees(angle)));
+  updating_ = false;
+  refresh();
 }
 
 void OsteotomyWidget::clearEffect() {

@@ -3,13 +3,16 @@
 // joints and path points on the moving side, or why the plane is refused), a small
 // drawing of the cut, and a live panel of a muscle group's summed moment about a
 // coordinate and each member's length change, before and after, at the current
-// pose. Apply is one undoable Osteotomy operation through the session.
+// pose. A 3D view shows the bone cut, the moving fragment where it goes, and takes
+// drags of the plane and of the fragment, which the tool types into its fields.
+// Apply is one undoable Osteotomy operation through the session.
 //
 // Units at this edge: millimetres for points and the translation, degrees for the
 // angle; the plane normal and the rotation axis are directions (any length but zero),
 // all in the cut segment's frame.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <QString>
 #include <QWidget>
 #include <array>
@@ -31,6 +34,7 @@ struct ModelChange;
 namespace reconsim::osteotomy {
 
 class OsteotomyPreview;
+class OsteotomyView3D;
 
 class OsteotomyWidget : public QWidget {
   Q_OBJECT
@@ -52,7 +56,12 @@ class OsteotomyWidget : public QWidget {
   void onModelChanged(const sdk::ModelChange& change);
   void rebuildLists();       // segments, groups, coordinates
   void placeDefaultPlane();  // halfway between the bone's joints, normal along it
-  void refresh();            // plan, preview and panel for the fields
+  void loadBones();          // the chosen segment's surfaces into the 3D view
+  void refresh();            // plan, previews and panel for the fields
+  void refreshView3D(const std::optional<Osteotomy>& op, const QString& whyNot);
+  // A drag in the 3D view, typed into the fields.
+  void typeDraggedPlane(const Eigen::Vector3d& point, const Eigen::Vector3d& normal);
+  void typeDraggedFragment(const Eigen::Isometry3d& moved);
   void refreshEffect(const Osteotomy& op);
   void clearEffect();
   void chooseGroup();
@@ -71,6 +80,7 @@ class OsteotomyWidget : public QWidget {
   QPushButton* applyButton_;
   QLabel* message_;
   OsteotomyPreview* preview_;
+  OsteotomyView3D* view3d_;
   QComboBox* groupBox_;
   QComboBox* coordinateBox_;
   QLabel* momentLabel_;

@@ -1,5 +1,6 @@
-# The osteotomy tool (plugins/osteotomy) in the host.
+# The osteotomy tool (plugins/osteotomy) in the host, with its 3D view's widgets.
 reconsim_gui_test(test_gui_osteotomy OsteotomyToolTest.cpp
   defaultPlaneCrossesFemurAndShowsWhatMoves femoralDerotationMovesKneeAndMuscles
-  badPlaneIsReportedWithoutEdit)
+  badPlaneIsReportedWithoutEdit view3dFragmentsFollowTypedValues draggingThePlaneTypesIt
+  draggingTheFragmentTypesItAndApplies screenshotOfTheTool)
 add_dependencies(test_gui_osteotomy reconsim_osteotomy)
