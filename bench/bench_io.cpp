@@ -3,6 +3,8 @@
 //   BM_ReadLargeMuscleFile a generated muscle file of about 20 MB   (target >= 20 MB/s)
 //   BM_WalkThroughShippedModel OpenSim's walk (211 frames, ../shared/data) through the shipped
 //                          model's right leg: every muscle's length and moment arms per frame
+//   BM_WalkThroughGait2392 the same walk through gait2392 itself (92 muscles)
+//   BM_ImportGait2392      reading gait2392_simbody.osim           (target < 100 ms)
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -76,18 +78,24 @@ BENCHMARK(BM_ReadLargeMuscleFile)->Unit(benchmark::kMillisecond)->Iterations(3);
 // updated, and each muscle's length and moment arms about every coordinate found in one pass
 // along its path. Reading the motion is outside the loop (BM_ReadDefaultModel-like reads are
 // measured above).
-void BM_WalkThroughShippedModel(benchmark::State& state) {
-  const std::string walk =
-      std::string(RECONSIM_SOURCE_DIR) + "/../shared/data/opensim-models/subject01_walk1_ik.mot";
-  if (!std::filesystem::exists(walk)) {
-    state.SkipWithError(("no " + walk).c_str());
-    return;
+const std::string kOpenSimModels =
+    std::string(RECONSIM_SOURCE_DIR) + "/../shared/data/opensim-models";
+
+// The walk through `model_path` with `mapping` (every muscle's length and moment arms
+// about every coordinate, frame by frame).
+void walk_through(benchmark::State& state, const std::string& model_path,
+                  const reconsim::CoordinateMapping& mapping_text) {
+  const std::string walk = kOpenSimModels + "/subject01_walk1_ik.mot";
+  for (const std::string& needed : {walk, model_path}) {
+    if (!std::filesystem::exists(needed)) {
+      state.SkipWithError(("no " + needed).c_str());
+      return;
+    }
   }
-  const reconsim::LoadedModel loaded = reconsim::load_model(kModel);
+  const reconsim::LoadedModel loaded = reconsim::load_model(model_path);
   const reconsim::Model& model = loaded.model;
   const reconsim::Motion motion = reconsim::read_motion(walk);
-  const reconsim::ResolvedMapping mapping =
-      reconsim::resolve_mapping(reconsim::opensim_gait_to_lower_limb_1990(), model, motion);
+  const reconsim::ResolvedMapping mapping = reconsim::resolve_mapping(mapping_text, model, motion);
   reconsim::State pose(model);
   const std::size_t coordinates = model.coordinates.size();
   std::vector<double> arms(model.muscles.size() * coordinates);
@@ -110,7 +118,32 @@ void BM_WalkThroughShippedModel(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) *
                           static_cast<int64_t>(motion.frame_count()));
 }
+
+void BM_WalkThroughShippedModel(benchmark::State& state) {
+  walk_through(state, kModel, reconsim::opensim_gait_to_lower_limb_1990());
+}
 BENCHMARK(BM_WalkThroughShippedModel)->Unit(benchmark::kMillisecond);
+
+// The walk through the model it was recorded for: all 92 muscles of gait2392, every
+// column driving the coordinate of its name.
+void BM_WalkThroughGait2392(benchmark::State& state) {
+  walk_through(state, kOpenSimModels + "/gait2392_simbody.osim", reconsim::CoordinateMapping{});
+}
+BENCHMARK(BM_WalkThroughGait2392)->Unit(benchmark::kMillisecond);
+
+// Importing OpenSim's gait2392 (target under 100 ms).
+void BM_ImportGait2392(benchmark::State& state) {
+  const std::string path = kOpenSimModels + "/gait2392_simbody.osim";
+  if (!std::filesystem::exists(path)) {
+    state.SkipWithError(("no " + path).c_str());
+    return;
+  }
+  for (auto _ : state) {
+    reconsim::LoadedModel loaded = reconsim::load_model(path);
+    benchmark::DoNotOptimize(loaded.model.muscles.data());
+  }
+}
+BENCHMARK(BM_ImportGait2392)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

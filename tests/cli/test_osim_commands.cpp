@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -101,6 +102,43 @@ TEST_F(OsimCommands, BadInputGivesAClearError) {
   EXPECT_NE(malformed.status, 0);
   EXPECT_NE(malformed.err.find("broken.osim:"), std::string::npos) << malformed.err;
   EXPECT_FALSE(fs::exists(dir_ / "y"));
+}
+
+}  // namespace
+}  // namespace reconsim
+
+namespace reconsim {
+namespace {
+
+// The walk through the model it was recorded for (issue 9): every column drives the
+// coordinate of its name, all 92 muscles' lengths along the 211 frames, and a few
+// rendered frames of the walk with OpenSim's own bones.
+TEST_F(OsimCommands, TheWalkPlaysThroughGait2392) {
+  const fs::path walk = gait2392().parent_path() / "subject01_walk1_ik.mot";
+  if (!fs::exists(gait2392()) || !fs::exists(walk)) GTEST_SKIP() << "the OpenSim data is absent";
+  const fs::path csv = dir_ / "walk.csv";
+  const Result r = run("motion '" + gait2392().string() + "' '" + walk.string() +
+                       "' --quantity mt_length --csv '" + csv.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream lines(read_text(csv));
+  std::string header, line;
+  std::getline(lines, header);
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 92) << header.substr(0, 200);
+  EXPECT_NE(header.find("soleus_r"), std::string::npos);
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    if (!line.empty()) ++rows;
+  }
+  EXPECT_EQ(rows, 211);
+  const fs::path frames = dir_ / "frames";
+  const Result a = run("animate '" + gait2392().string() + "' --motion '" + walk.string() +
+                       "' --every 70 --out '" + frames.string() + "'");
+  ASSERT_EQ(a.status, 0) << a.err;
+  int pngs = 0;
+  for (const auto& entry : fs::directory_iterator(frames)) {
+    pngs += entry.path().extension() == ".png" ? 1 : 0;
+  }
+  EXPECT_EQ(pngs, 4);  // frames 0, 70, 140, 210
 }
 
 }  // namespace
