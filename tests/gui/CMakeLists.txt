@@ -17,6 +17,7 @@ endforeach()
 set(_gui_test_definitions
   RECONSIM_BUILD_PLUGIN_DIR="${RECONSIM_PLUGIN_OUTPUT_DIR}"
   RECONSIM_TEST_MODEL="${RECONSIM_SHARE_DIR}/models/lower_limb_1990"
+  RECONSIM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
   RECONSIM_WRONG_API_PLUGIN="$<TARGET_FILE:reconsim_test_plugin_wrong_api>"
   RECONSIM_THROWING_PLUGIN="$<TARGET_FILE:reconsim_test_plugin_throwing>")
 
@@ -36,7 +37,7 @@ endfunction()
 
 reconsim_gui_test(test_gui_host HostTest.cpp
   startsWithViewerAndExample kneeSliderMovesKneeAndImage undoReturnsPose pickingSelectsMuscle
-  jointFileKeysMoveCoordinate luaConsoleSeesCurrentModel
+  jointFileKeysMoveCoordinate opensimModelOpensAndSavesAsOpenSim luaConsoleSeesCurrentModel
   twoModelsKeepSeparateUndoStacks closingModifiedModelAsks exportsProcedureAndImage layoutIsRestored
   failingSaveKeepsOriginal killedHostOffersEditBack)
 reconsim_gui_test(test_gui_plugins PluginTest.cpp

@@ -21,6 +21,7 @@
 #include "gui/logic/Workspace.h"
 #include "gui/widgets/LuaConsole.h"
 #include "gui/widgets/MainWindow.h"
+#include "io/ModelReader.h"
 #include "model/Units.h"
 
 using namespace reconsim;
@@ -213,6 +214,25 @@ class HostTest : public QObject {
     QTest::keyClick(view(), Qt::Key_E);
     QCOMPARE(d->state().q[c], now);
     QVERIFY(window_->isVisible());
+  }
+
+  void opensimModelOpensAndSavesAsOpenSim() {
+    // File > Open takes an .osim (issue 9); Save As with an .osim name writes one, and
+    // saving never goes over the OpenSim file without asking (tested through saveAs).
+    const QString gait = QStringLiteral(RECONSIM_SHARED_DATA_DIR) +
+                         QStringLiteral("/opensim-models/gait2392_simbody.osim");
+    if (!QFileInfo::exists(gait)) QSKIP("the OpenSim models are absent");
+    DocumentSession* d = window_->openModel(gait);
+    QVERIFY2(d, qPrintable(window_->lastError()));
+    QVERIFY(d->model().find_coordinate("knee_angle_r") >= 0);
+    QCOMPARE(d->model().muscles.size(), std::size_t{92});
+    const QString out = testing::scratch().path() + QStringLiteral("/gait_back.osim");
+    d->saveAs(out);
+    QCOMPARE(d->jointFile(), QFileInfo(out).absoluteFilePath());
+    const Model back = load_model(out.toStdString()).model;
+    QCOMPARE(back.muscles.size(), std::size_t{92});
+    QVERIFY(back.find_muscle("soleus_r") >= 0);
+    QVERIFY(QFileInfo::exists(gait));
   }
 
   void luaConsoleSeesCurrentModel() {

@@ -6,5 +6,3 @@ reconsim_gui_test(test_gui_motion_player MotionPlayerTest.cpp
   malformedMotionShowsFileAndLine motionOfAnotherModelWaitsForItsMapping
   viewerDrawsThePlayedPose)
 add_dependencies(test_gui_motion_player reconsim_motion_player)
-target_compile_definitions(test_gui_motion_player PRIVATE
-  RECONSIM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
