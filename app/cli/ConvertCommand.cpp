@@ -11,6 +11,18 @@ namespace reconsim {
 
 namespace {
 
+// What `convert` and `import` do with the model they read: its warnings to stderr, then
+// the later dialect's joint and muscle files in `out_dir`, named `base_name` or after the
+// file read.
+void write_as_simm(const LoadedModel& loaded, const std::string& out_dir,
+                   const std::string& base_name, bool overwrite) {
+  for (const std::string& warning : loaded.warnings) std::cerr << warning << "\n";
+  const std::string base =
+      base_name.empty() ? std::filesystem::path(loaded.joint_file).stem().string() : base_name;
+  const SavedFiles saved = save_model(loaded.model, out_dir, base, overwrite);
+  std::cout << "wrote " << saved.joint_file << " and " << saved.muscle_file << "\n";
+}
+
 // `reconsim import model.osim --out DIR`: an OpenSim model as SIMM files (the
 // warnings say what was read but not kept).
 void add_import_command(CLI::App& app, int& status) {
@@ -30,12 +42,7 @@ void add_import_command(CLI::App& app, int& status) {
         throw std::runtime_error(*file +
                                  ": not an OpenSim model (.osim); `convert` reads SIMM files");
       }
-      const LoadedModel loaded = load_model(*file);
-      for (const std::string& warning : loaded.warnings) std::cerr << warning << "\n";
-      const std::string base =
-          base_name->empty() ? std::filesystem::path(*file).stem().string() : *base_name;
-      const SavedFiles saved = save_model(loaded.model, *out_dir, base, *overwrite);
-      std::cout << "wrote " << saved.joint_file << " and " << saved.muscle_file << "\n";
+      write_as_simm(load_model(*file), *out_dir, *base_name, *overwrite);
       status = 0;
     } catch (const std::exception& error) {
       print_error(error);
@@ -89,13 +96,7 @@ void add_convert_command(CLI::App& app, int& status) {
   command->add_flag("--force", *overwrite, "replace files that exist already");
   command->callback([=, &status] {
     try {
-      const LoadedModel loaded = load_model(*joint_file, *muscle_file);
-      for (const std::string& warning : loaded.warnings) std::cerr << warning << "\n";
-      const std::string base = base_name->empty()
-                                   ? std::filesystem::path(loaded.joint_file).stem().string()
-                                   : *base_name;
-      const SavedFiles saved = save_model(loaded.model, *out_dir, base, *overwrite);
-      std::cout << "wrote " << saved.joint_file << " and " << saved.muscle_file << "\n";
+      write_as_simm(load_model(*joint_file, *muscle_file), *out_dir, *base_name, *overwrite);
       status = 0;
     } catch (const std::exception& error) {
       print_error(error);
