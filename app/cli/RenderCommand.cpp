@@ -63,9 +63,10 @@ void add_picture_options(CLI::App* command, PictureArguments& a) {
   command->add_flag("--no-floor", a.no_floor, "hide the floor grid");
   command->add_flag("--segment-frames", a.frames, "show each segment's frame");
   command->add_flag("--joint-axes", a.joint_axes, "show the joints' rotation axes");
-  command->add_option("--geometry-path", a.geometry_path,
-                      "folders searched for bone files first (e.g. an OpenSim Geometry folder); "
-                      "repeatable")
+  command
+      ->add_option("--geometry-path", a.geometry_path,
+                   "folders searched for bone files first (e.g. an OpenSim Geometry folder); "
+                   "repeatable")
       ->take_all();
 }
 
@@ -108,8 +109,8 @@ struct PosedModel {
 
 PosedModel load_posed(const PictureArguments& a) {
   PosedModel posed;
-  posed.loaded = load_model(a.model_path.empty() ? default_model_path() : a.model_path,
-                            a.muscle_file);
+  posed.loaded =
+      load_model(a.model_path.empty() ? default_model_path() : a.model_path, a.muscle_file);
   for (const std::string& warning : posed.loaded.warnings) std::cerr << warning << "\n";
   posed.state = State(posed.loaded.model);
   apply_pose(posed.loaded.model, a.pose, posed.state);
@@ -130,8 +131,8 @@ void report(const render::RenderResult& result) {
 }  // namespace
 
 void add_render_command(CLI::App& app, int& status) {
-  auto* command = app.add_subcommand(
-      "render", "Draw the model at a pose into a PNG (no display needed)");
+  auto* command =
+      app.add_subcommand("render", "Draw the model at a pose into a PNG (no display needed)");
   auto a = std::make_shared<PictureArguments>();
   add_picture_options(command, *a);
   command->add_option("--out", a->out, "the PNG file to write")->required();
@@ -154,9 +155,8 @@ namespace {
 // `animate --motion`: every --every'th frame of the motion, posed through the mapping, the
 // coordinates the motion does not drive as --pose sets them.
 render::RenderResult animate_motion(const PosedModel& posed, const render::RenderOptions& options,
-                                    const std::string& motion_path,
-                                    const std::string& mapping_path, int every, int fps,
-                                    bool fps_given, const std::string& format,
+                                    const std::string& motion_path, const std::string& mapping_path,
+                                    int every, int fps, bool fps_given, const std::string& format,
                                     const std::string& out) {
   if (every < 1) throw std::invalid_argument("--every must be 1 or more");
   const Model& model = posed.loaded.model;
@@ -169,11 +169,11 @@ render::RenderResult animate_motion(const PosedModel& posed, const render::Rende
                          clamped_frame_counts(model, motion, mapping), motion.frame_count())) {
     std::cerr << w << "\n";
   }
-  std::vector<State> poses;
+  std::vector<render::PoseValues> poses;
+  State pose = posed.state;
   for (std::size_t f = 0; f < motion.frame_count(); f += static_cast<std::size_t>(every)) {
-    State pose = posed.state;
     apply_motion_frame(model, motion, mapping, f, pose);
-    poses.push_back(std::move(pose));
+    poses.push_back(pose.q);
   }
   render::PoseSequenceOptions sequence;
   sequence.format = format;
@@ -214,8 +214,9 @@ void add_animate_command(CLI::App& app, int& status) {
   auto* motion_option = command->add_option(
       "--motion", *motion, "play a recorded motion (.mot/.sto) instead of a sweep");
   motion_option->excludes(coord_option)->excludes(from_option)->excludes(to_option);
-  command->add_option("--mapping", *mapping,
-                      "with --motion: the coordinate mapping file (default as `reconsim motion`)")
+  command
+      ->add_option("--mapping", *mapping,
+                   "with --motion: the coordinate mapping file (default as `reconsim motion`)")
       ->needs(motion_option);
   command->add_option("--every", *every, "with --motion: draw every N-th frame (default 1)")
       ->needs(motion_option);
@@ -231,9 +232,9 @@ void add_animate_command(CLI::App& app, int& status) {
       const render::RenderOptions options = render_options(*a);
       PosedModel posed = load_posed(*a);
       render::validate_options(options, &posed.loaded.model);
-      const std::string chosen_format = !format->empty() ? *format
+      const std::string chosen_format = !format->empty()                         ? *format
                                         : fs::path(a->out).extension() == ".ogv" ? "ogv"
-                                                                                  : "png";
+                                                                                 : "png";
       if (!motion->empty()) {
         report(animate_motion(posed, options, *motion, *mapping, *every, *fps,
                               fps_option->count() > 0, chosen_format, a->out));

@@ -1,5 +1,5 @@
-// render_pose_sequence (PoseSequence.h): the frame loop of Animation.cpp with the frames'
-// poses given instead of computed from a sweep.
+// render_pose_sequence (PoseSequence.h): one scene, updated per frame (only matrices and
+// muscle points change between frames); render_animation's sweeps come here too.
 #include "render/PoseSequence.h"
 
 #include <vtkNew.h>
@@ -22,15 +22,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void validate_sequence(const Model& model, const std::vector<State>& poses,
+void validate_sequence(const Model& model, const std::vector<PoseValues>& poses,
                        const PoseSequenceOptions& sequence) {
   if (poses.empty()) throw std::invalid_argument("pose sequence: no poses to render");
   if (poses.size() > 100000) {
     throw std::invalid_argument("pose sequence: " + std::to_string(poses.size()) +
                                 " poses; expected at most 100000");
   }
-  for (const State& pose : poses) {
-    if (pose.q.size() != model.coordinates.size()) {
+  for (const PoseValues& pose : poses) {
+    if (pose.size() != model.coordinates.size()) {
       throw std::invalid_argument("pose sequence: a pose was made for another model");
     }
   }
@@ -52,7 +52,7 @@ std::string frame_name(std::size_t k) {
 
 }  // namespace
 
-RenderResult render_pose_sequence(const Model& model, const std::vector<State>& poses,
+RenderResult render_pose_sequence(const Model& model, const std::vector<PoseValues>& poses,
                                   const std::string& model_folder, const RenderOptions& options,
                                   const PoseSequenceOptions& sequence, const std::string& output) {
   validate_options(options, &model);
@@ -78,7 +78,7 @@ RenderResult render_pose_sequence(const Model& model, const std::vector<State>& 
   // One evaluated state reused for every frame: only q changes between poses.
   State state(model);
   auto set_frame = [&](std::size_t k) {
-    state.q = poses[k].q;
+    state.q = poses[k];
     evaluate_pose(model, state);
     scene.update(model, state);
   };

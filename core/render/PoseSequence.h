@@ -16,12 +16,15 @@ struct PoseSequenceOptions {
   int frames_per_second = 25;  // of the movie, 1..240
 };
 
-// Renders one frame per pose (only each pose's coordinate values, State::q, are read), the
-// camera fitted to the first pose so that the picture does not jump. The outputs are those of
+// A pose: the model's coordinate values (State::q), SI units.
+using PoseValues = std::vector<double>;
+
+// Renders one frame per pose, the camera fitted to the first pose so that the picture
+// does not jump. The outputs are those of
 // render_animation: frame_0000.png, ... in the `output` folder (created if missing), or the
 // movie written to a temporary file and renamed. Throws like render_animation, and
 // std::invalid_argument for no poses, a pose made for another model, or an unknown format.
-RenderResult render_pose_sequence(const Model& model, const std::vector<State>& poses,
+RenderResult render_pose_sequence(const Model& model, const std::vector<PoseValues>& poses,
                                   const std::string& model_folder, const RenderOptions& options,
                                   const PoseSequenceOptions& sequence, const std::string& output);
 
