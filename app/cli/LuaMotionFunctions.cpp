@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -19,6 +18,7 @@
 #include "cli/ModelArguments.h"
 #include "cli/MotionArguments.h"
 #include "io/CoordinateMapping.h"
+#include "io/ModelWriter.h"  // write_file_atomically
 #include "io/MotionFile.h"
 #include "plot/MotionSeries.h"
 #include "script/LuaExtensions.h"
@@ -157,27 +157,6 @@ void push_strings(lua_State* L, const std::vector<std::string>& values) {
   }
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".part";
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(temporary, ignored);
-      throw std::runtime_error(path + ": error: cannot write the file");
-    }
-  }
-  std::error_code error;
-  fs::rename(temporary, path, error);
-  if (error) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw std::runtime_error(path + ": error: cannot write the file: " + error.message());
-  }
-}
-
 int lua_motion(lua_State* L) {
   const LuaArgumentTable args(L, "rs.motion",
                               {"model", "file", "quantity", "muscles", "mapping", "moment_coord",
@@ -245,7 +224,7 @@ int lua_motion(lua_State* L) {
     }
     for (const std::string& w : warnings) lua_writestringerror("%s\n", w.c_str());
   }
-  if (!csv.empty()) write_text(csv, motion_series_csv(series));
+  if (!csv.empty()) write_file_atomically(csv, motion_series_csv(series));
   if (!sto.empty()) write_sto(motion_series_to_motion(series), sto);
 #ifdef RECONSIM_HAVE_RENDER
   if (!plot.empty()) {

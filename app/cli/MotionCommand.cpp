@@ -1,9 +1,7 @@
 // `reconsim motion`: a quantity of the muscles along a recorded motion (section 7.3: the
 // muscle-tendon lengths of a walk), as CSV, an OpenSim storage and a plot over time.
-#include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -13,6 +11,7 @@
 #include "cli/MotionArguments.h"
 #include "cli/ResourcePaths.h"
 #include "io/ModelReader.h"
+#include "io/ModelWriter.h"  // write_file_atomically
 #ifdef RECONSIM_HAVE_RENDER
 #include "render/PlotFiles.h"
 #endif
@@ -32,29 +31,6 @@ std::string joined(const std::vector<std::string>& names) {
 bool is_motion_file(const std::string& path) {
   const std::string ext = fs::path(path).extension().string();
   return ext == ".mot" || ext == ".sto";
-}
-
-// Through a temporary file and a rename, like every other writer: a failed write never
-// leaves half a file over an existing one.
-void write_text(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".part" + std::to_string(::getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(temporary, ignored);
-      throw std::runtime_error(path + ": error: cannot write the file");
-    }
-  }
-  std::error_code error;
-  fs::rename(temporary, path, error);
-  if (error) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw std::runtime_error(path + ": error: cannot write the file: " + error.message());
-  }
 }
 
 #ifdef RECONSIM_HAVE_RENDER
@@ -181,7 +157,7 @@ void add_motion_command(CLI::App& app, int& status) {
         return;
       }
       if (!o->csv.empty()) {
-        write_text(o->csv, motion_series_csv(series));
+        write_file_atomically(o->csv, motion_series_csv(series));
         std::cout << "wrote " << o->csv << "\n";
       }
       if (!o->sto.empty()) {
