@@ -32,16 +32,20 @@ std::string joint_file_folder(const LoadedModel& loaded) {
 int load_default(lua_State* L) {
   const std::string path = ScriptSandbox::of(L).options().default_model;
   LoadedModel loaded = load_model(path);
-  push_model(L, std::move(loaded.model), joint_file_folder(loaded));
+  ProcedureModelSource source;
+  source.shipped_default = true;
+  push_model(L, std::move(loaded.model), joint_file_folder(loaded), source);
   return 1;
 }
 
 int load(lua_State* L) {
-  const ScriptSandbox& sandbox = ScriptSandbox::of(L);
-  const std::string joints = sandbox.readable(luaL_checkstring(L, 1));
-  const std::string muscles = lua_isnoneornil(L, 2) ? "" : sandbox.readable(luaL_checkstring(L, 2));
+  const std::string joints = lua_path_argument(L, 1, /*for_writing=*/false);
+  const std::string muscles = lua_isnoneornil(L, 2) ? "" : lua_path_argument(L, 2, false);
   LoadedModel loaded = load_model(joints, muscles);
-  push_model(L, std::move(loaded.model), joint_file_folder(loaded));
+  ProcedureModelSource source;
+  source.model_file = loaded.joint_file;
+  source.muscle_file = loaded.muscle_file;
+  push_model(L, std::move(loaded.model), joint_file_folder(loaded), source);
   return 1;
 }
 
@@ -254,7 +258,7 @@ int model_sweep(lua_State* L) {
 
 int model_save(lua_State* L) {
   ScriptModel& m = *check_model(L, 1);
-  const std::string folder = ScriptSandbox::of(L).writable(luaL_checkstring(L, 2));
+  const std::string folder = lua_path_argument(L, 2, /*for_writing=*/true);
   const std::string name = luaL_optstring(L, 3, "model");
   save_model(m.model(), folder, name, /*overwrite=*/true);
   return 0;
@@ -262,7 +266,7 @@ int model_save(lua_State* L) {
 
 int model_save_osim(lua_State* L) {
   ScriptModel& m = *check_model(L, 1);
-  export_osim(m.model(), ScriptSandbox::of(L).writable(luaL_checkstring(L, 2)), /*overwrite=*/true);
+  export_osim(m.model(), lua_path_argument(L, 2, /*for_writing=*/true), /*overwrite=*/true);
   return 0;
 }
 

@@ -15,6 +15,7 @@
 #include "model/Kinematics.h"
 #include "model/Units.h"
 #include "script/LuaExtensions.h"
+#include "surgery/ProcedureScript.h"
 #include "surgery/SurgerySession.h"
 
 namespace reconsim::lua {
@@ -30,9 +31,13 @@ struct ScriptModel {
   State state;
   bool evaluated = false;
   std::string folder;  // of the joint file it was loaded from: bone files are found there
+  ProcedureModelSource source;  // what m:save_procedure's script loads
 
-  ScriptModel(Model m, std::string source_folder)
-      : session(std::move(m)), state(session.model()), folder(std::move(source_folder)) {}
+  ScriptModel(Model m, std::string source_folder, ProcedureModelSource model_source)
+      : session(std::move(m)),
+        state(session.model()),
+        folder(std::move(source_folder)),
+        source(std::move(model_source)) {}
   const Model& model() const { return session.model(); }
   State& evaluated_state() {
     if (!evaluated) {
@@ -123,9 +128,11 @@ inline double from_user(const Coordinate& c, double value) {
   return c.kind == CoordinateKind::Rotational ? degrees_to_radians(value) : value;
 }
 
-inline void push_model(lua_State* L, Model model, std::string folder) {
+inline void push_model(lua_State* L, Model model, std::string folder,
+                       ProcedureModelSource source = {}) {
   auto* handle = static_cast<ModelHandle*>(lua_newuserdatauv(L, sizeof(ModelHandle), 0));
-  new (handle) ModelHandle(std::make_shared<ScriptModel>(std::move(model), std::move(folder)));
+  new (handle) ModelHandle(
+      std::make_shared<ScriptModel>(std::move(model), std::move(folder), std::move(source)));
   luaL_setmetatable(L, kModelType);
 }
 

@@ -1,6 +1,7 @@
 #include "script/LuaExtensions.h"
 
 #include <algorithm>
+#include <filesystem>
 
 #include "script/LuaBinding.h"
 #include "script/ScriptRunner.h"
@@ -42,6 +43,15 @@ std::string lua_writable_path(lua_State* L, const std::string& path) {
 
 std::string lua_readable_path(lua_State* L, const std::string& path) {
   return ScriptSandbox::of(L).readable(path);
+}
+
+std::string lua_path_argument(lua_State* L, int index, bool for_writing) {
+  std::size_t size = 0;
+  const char* text = luaL_checklstring(L, index, &size);
+  const std::string full = ScriptSandbox::of(L).resolve(
+      std::string(text, size), for_writing ? FileAccess::Write : FileAccess::Read);
+  if (for_writing) std::filesystem::create_directories(std::filesystem::path(full).parent_path());
+  return full;
 }
 
 }  // namespace reconsim

@@ -43,6 +43,11 @@ LuaModelView check_lua_model(lua_State* L, int index);
 std::string lua_writable_path(lua_State* L, const std::string& path);
 std::string lua_readable_path(lua_State* L, const std::string& path);
 
+// The string argument at `index` as a path through the sandbox, whole (a NUL byte
+// in it is refused, not cut off); for writing, its folder is created. Throws
+// std::runtime_error as above, a Lua error when the argument is not a string.
+std::string lua_path_argument(lua_State* L, int index, bool for_writing);
+
 // Wraps a function for Lua: a C++ exception becomes a Lua error carrying its
 // message, raised once the C++ frames are gone. Lua's own errors (a failed
 // luaL_check...) pass through untouched.

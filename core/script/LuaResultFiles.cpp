@@ -12,7 +12,7 @@ namespace reconsim::lua {
 
 // A result table as CSV: its `x` column, then `y`, then each of `curves`.
 int write_csv(lua_State* L) {
-  const std::string path = ScriptSandbox::of(L).writable(luaL_checkstring(L, 1));
+  const std::string path = lua_path_argument(L, 1, /*for_writing=*/true);
   luaL_checktype(L, 2, LUA_TTABLE);
   std::vector<std::string> names;
   std::vector<std::vector<double>> columns;
@@ -59,7 +59,6 @@ int write_csv(lua_State* L) {
     }
     out << "\n";
   }
-  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
   write_file_atomically(path, out.str());
   return 0;
 }
@@ -138,12 +137,11 @@ void write_json_value(lua_State* L, int index, std::ostream& out, int depth) {
 }  // namespace
 
 int write_json(lua_State* L) {
-  const std::string path = ScriptSandbox::of(L).writable(luaL_checkstring(L, 1));
+  const std::string path = lua_path_argument(L, 1, /*for_writing=*/true);
   luaL_checkany(L, 2);
   std::ostringstream out;
   write_json_value(L, 2, out, 0);
   out << "\n";
-  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
   write_file_atomically(path, out.str());
   return 0;
 }

@@ -342,9 +342,9 @@ int model_procedure(lua_State* L) {
   return 1;
 }
 int model_save_procedure(lua_State* L) {
-  const std::string path = ScriptSandbox::of(L).writable(luaL_checkstring(L, 2));
-  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-  write_file_atomically(path, check_model(L, 1)->session.procedure());
+  const std::string path = lua_path_argument(L, 2, /*for_writing=*/true);
+  const ScriptModel& m = *check_model(L, 1);
+  write_file_atomically(path, standalone_procedure(m.session, m.source));
   return 0;
 }
 

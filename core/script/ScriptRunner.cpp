@@ -13,49 +13,12 @@
 #include <stdexcept>
 
 #include "script/LuaApi.h"
+#include "script/LuaExtensions.h"
+#include "script/LuaRunApi.h"
 
 namespace reconsim {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-std::string normalized(const std::string& path) {
-  return fs::weakly_canonical(fs::absolute(path)).lexically_normal().string();
-}
-
-bool is_inside(const std::string& path, const std::string& folder) {
-  if (folder.empty()) return false;
-  const fs::path relative = fs::path(path).lexically_relative(folder);
-  return !relative.empty() && *relative.begin() != "..";
-}
-
-}  // namespace
-
-ScriptSandbox::ScriptSandbox(ScriptOptions options, std::string script_dir)
-    : options_(std::move(options)),
-      script_dir_(normalized(script_dir)),
-      output_dir_(normalized(options_.output_dir)) {
-  for (std::string& folder : options_.read_dirs) folder = normalized(folder);
-}
-
-std::string ScriptSandbox::readable(const std::string& path) const {
-  const std::string full = normalized(path);
-  if (is_inside(full, script_dir_) || is_inside(full, output_dir_)) return full;
-  for (const std::string& folder : options_.read_dirs) {
-    if (is_inside(full, folder)) return full;
-  }
-  throw std::runtime_error("reading " + path +
-                           " is not allowed: scripts read only below their own folder, the "
-                           "model folders and the output folder");
-}
-
-std::string ScriptSandbox::writable(const std::string& path) const {
-  const std::string full = normalized(path);
-  if (is_inside(full, output_dir_)) return full;
-  throw std::runtime_error("writing " + path + " is not allowed: scripts write only below " +
-                           output_dir_ + " (--out)");
-}
 
 namespace {
 
@@ -140,19 +103,27 @@ int text_only_load(lua_State* L) {
   return lua_gettop(L) - arguments;
 }
 
-// io.open and io.lines with the sandbox's read and write rules: the path (argument
-// 1) is checked, then the library's own function (upvalue 1) does the work.
-int call_if_allowed(lua_State* L, bool writes) {
-  const char* path = luaL_checkstring(L, 1);
+// The path at stack index `index` through the sandbox's gate, as Lua text with
+// its full length (a NUL byte inside is refused, not cut off).
+std::string checked_path(lua_State* L, int index, FileAccess access) {
+  luaL_checkstring(L, index);
   std::string error;
   try {
-    const ScriptSandbox& sandbox = context(L).sandbox;
-    const std::string full = writes ? sandbox.writable(path) : sandbox.readable(path);
-    if (writes) fs::create_directories(fs::path(full).parent_path());
+    return lua_path_argument(L, index, access == FileAccess::Write);
   } catch (const std::exception& e) {
     error = e.what();
   }
-  if (!error.empty()) return luaL_error(L, "%s", error.c_str());
+  luaL_error(L, "%s", error.c_str());
+  return {};
+}
+
+// io.open and io.lines with the sandbox's rules: the path (argument 1) is replaced
+// by the one the sandbox resolved, then the library's own function (upvalue 1)
+// does the work.
+int call_if_allowed(lua_State* L, FileAccess access) {
+  const std::string full = checked_path(L, 1, access);
+  lua_pushstring(L, full.c_str());
+  lua_replace(L, 1);
   lua_pushvalue(L, lua_upvalueindex(1));
   lua_insert(L, 1);
   lua_call(L, lua_gettop(L) - 1, LUA_MULTRET);
@@ -161,12 +132,51 @@ int call_if_allowed(lua_State* L, bool writes) {
 
 int checked_open(lua_State* L) {
   const std::string mode = luaL_optstring(L, 2, "r");
-  return call_if_allowed(L, mode.find_first_of("wa+") != std::string::npos);
+  const bool writes = mode.find_first_of("wa+") != std::string::npos;
+  return call_if_allowed(L, writes ? FileAccess::Write : FileAccess::Read);
 }
 
 int checked_lines(lua_State* L) {
   if (lua_isnoneornil(L, 1)) return luaL_error(L, "io.lines needs a file name in scripts");
-  return call_if_allowed(L, false);
+  return call_if_allowed(L, FileAccess::Read);
+}
+
+// print and io.write to the host's print callback (ScriptOptions::print).
+void emit(lua_State* L, const std::string& text) {
+  const auto& print = context(L).sandbox.options().print;
+  if (print) {
+    print(text);
+  } else {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    std::fflush(stdout);
+  }
+}
+
+int print_to_host(lua_State* L) {
+  std::string line;
+  const int n = lua_gettop(L);
+  for (int i = 1; i <= n; ++i) {
+    std::size_t size = 0;
+    const char* text = luaL_tolstring(L, i, &size);
+    if (i > 1) line += '\t';
+    line.append(text, size);
+    lua_pop(L, 1);
+  }
+  emit(L, line + "\n");
+  return 0;
+}
+
+int write_to_host(lua_State* L) {
+  std::string text;
+  const int n = lua_gettop(L);
+  for (int i = 1; i <= n; ++i) {
+    std::size_t size = 0;
+    const char* piece = luaL_checklstring(L, i, &size);  // strings and numbers, as io.write
+    text.append(piece, size);
+  }
+  emit(L, text);
+  lua_getglobal(L, "io");
+  return 1;
 }
 
 void restrict_io(lua_State* L) {
@@ -179,7 +189,14 @@ void restrict_io(lua_State* L) {
   lua_getfield(L, full, "lines");
   lua_pushcclosure(L, checked_lines, 1);
   lua_setfield(L, -2, "lines");
-  for (const char* kept : {"write", "read", "type", "stdout", "stderr"}) {
+  if (context(L).sandbox.options().print) {
+    lua_pushcfunction(L, write_to_host);
+    lua_setfield(L, -2, "write");
+  } else {
+    lua_getfield(L, full, "write");
+    lua_setfield(L, -2, "write");
+  }
+  for (const char* kept : {"read", "type", "stdout", "stderr"}) {
     lua_getfield(L, full, kept);
     lua_setfield(L, -2, kept);
   }
@@ -199,6 +216,26 @@ void restrict_os(lua_State* L) {
   lua_pop(L, 1);
 }
 
+// A module name as Lua spells it, "a.b.c" for a/b/c.lua: words of letters, digits,
+// _ and -, joined by single dots. Anything else (a leading, doubled or trailing
+// dot, a slash, a backslash) is refused before it becomes a path.
+bool is_module_name(const std::string& name) {
+  if (name.empty() || name.front() == '.' || name.back() == '.') return false;
+  char previous = 0;
+  for (const char c : name) {
+    const bool word = std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+    if (!word && !(c == '.' && previous != '.')) return false;
+    previous = c;
+  }
+  return true;
+}
+
+// Loads Lua text from `full` (a path the sandbox returned) as chunk "@shown", so
+// that errors name the file as the script named it.
+int load_text_file(lua_State* L, const std::string& full) {
+  return luaL_loadfilex(L, full.c_str(), "t");
+}
+
 // require: our module, or a Lua file beside the script (text only).
 int sandboxed_require(lua_State* L) {
   const std::string name = luaL_checkstring(L, 1);
@@ -206,24 +243,32 @@ int sandboxed_require(lua_State* L) {
   lua_getfield(L, -1, name.c_str());
   if (!lua_isnil(L, -1)) return 1;
   lua_pop(L, 1);
-  for (char c : name) {
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.')) {
-      return luaL_error(L, "module '%s' not found: a module name has letters, digits, _ and .",
-                        name.c_str());
-    }
+  if (!is_module_name(name)) {
+    return luaL_error(L,
+                      "module '%s' not found: a module name is words of letters, digits, _ "
+                      "and - joined by single dots (a.b for a/b.lua beside the script)",
+                      name.c_str());
   }
   std::string relative = name;
   for (char& c : relative) {
     if (c == '.') c = '/';
   }
-  const fs::path file = fs::path(context(L).sandbox.script_dir()) / (relative + ".lua");
-  if (!fs::is_regular_file(file)) {
+  std::string full;
+  std::string error;
+  try {
+    full = context(L).sandbox.readable(
+        (fs::path(context(L).sandbox.script_dir()) / (relative + ".lua")).string());
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  if (!error.empty()) return luaL_error(L, "module '%s' not found: %s", name.c_str(), error.c_str());
+  if (!fs::is_regular_file(full)) {
     return luaL_error(L,
                       "module '%s' not found: only 'reconsim' and Lua files beside the "
                       "script can be required (no %s)",
-                      name.c_str(), file.string().c_str());
+                      name.c_str(), full.c_str());
   }
-  if (luaL_loadfilex(L, file.string().c_str(), "t") != LUA_OK) return lua_error(L);
+  if (load_text_file(L, full) != LUA_OK) return lua_error(L);
   lua_pushstring(L, name.c_str());
   lua_call(L, 1, 1);
   if (lua_isnil(L, -1)) {
@@ -235,6 +280,34 @@ int sandboxed_require(lua_State* L) {
   return 1;
 }
 
+// loadfile(path [, mode [, env]]): Lua text only, from an allowed folder. Like
+// Lua's, it returns nil and the message when the file does not load.
+int sandboxed_loadfile(lua_State* L) {
+  if (lua_isnoneornil(L, 1)) return luaL_error(L, "loadfile needs a file name in scripts");
+  const std::string full = checked_path(L, 1, FileAccess::Read);
+  const bool has_env = !lua_isnone(L, 3);
+  if (load_text_file(L, full) != LUA_OK) {
+    lua_pushnil(L);
+    lua_insert(L, -2);
+    return 2;
+  }
+  if (has_env) {
+    lua_pushvalue(L, 3);
+    if (!lua_setupvalue(L, -2, 1)) lua_pop(L, 1);  // the chunk's _ENV
+  }
+  return 1;
+}
+
+// dofile(path): runs Lua text from an allowed folder and returns what it returns.
+int sandboxed_dofile(lua_State* L) {
+  if (lua_isnoneornil(L, 1)) return luaL_error(L, "dofile needs a file name in scripts");
+  const std::string full = checked_path(L, 1, FileAccess::Read);
+  lua_settop(L, 0);
+  if (load_text_file(L, full) != LUA_OK) return lua_error(L);
+  lua_call(L, 0, LUA_MULTRET);
+  return lua_gettop(L);
+}
+
 void open_sandboxed_libraries(lua_State* L) {
   luaL_requiref(L, LUA_GNAME, luaopen_base, 1);
   luaL_requiref(L, LUA_TABLIBNAME, luaopen_table, 1);
@@ -242,10 +315,10 @@ void open_sandboxed_libraries(lua_State* L) {
   luaL_requiref(L, LUA_MATHLIBNAME, luaopen_math, 1);
   luaL_requiref(L, LUA_UTF8LIBNAME, luaopen_utf8, 1);
   lua_pop(L, 5);
-  for (const char* removed : {"dofile", "loadfile"}) {
-    lua_pushnil(L);
-    lua_setglobal(L, removed);
-  }
+  lua_pushcfunction(L, sandboxed_dofile);
+  lua_setglobal(L, "dofile");
+  lua_pushcfunction(L, sandboxed_loadfile);
+  lua_setglobal(L, "loadfile");
   remove_field(L, "string", "dump");
   lua_getglobal(L, "load");
   lua_pushcclosure(L, text_only_load, 1);
@@ -256,6 +329,10 @@ void open_sandboxed_libraries(lua_State* L) {
   lua_setfield(L, LUA_REGISTRYINDEX, "reconsim.loaded");
   lua_pushcfunction(L, sandboxed_require);
   lua_setglobal(L, "require");
+  if (context(L).sandbox.options().print) {
+    lua_pushcfunction(L, print_to_host);
+    lua_setglobal(L, "print");
+  }
 }
 
 class LuaState {
@@ -274,15 +351,16 @@ class LuaState {
 
 ScriptResult run_chunk(const ScriptOptions& options, const std::string& script_dir,
                        const std::function<int(lua_State*)>& load) {
-  RunContext run{ScriptSandbox(options, script_dir)};
   std::error_code error;
   fs::create_directories(options.output_dir, error);
+  RunContext run{ScriptSandbox(options, script_dir)};
   LuaState state(run);
   lua_State* L = state.get();
   lua_pushlightuserdata(L, &run);
   lua_setfield(L, LUA_REGISTRYINDEX, kContextKey);
   open_sandboxed_libraries(L);
   open_reconsim_api(L);  // leaves the module table on the stack
+  add_run_functions(L, lua_gettop(L));
   lua_pushvalue(L, -1);
   lua_setglobal(L, "reconsim");
   lua_getfield(L, LUA_REGISTRYINDEX, "reconsim.loaded");
@@ -309,19 +387,24 @@ ScriptResult run_chunk(const ScriptOptions& options, const std::string& script_d
     return result;
   }
   result.ok = true;
+  result.document_operations = document_operations(L);
   return result;
 }
 
 }  // namespace
 
-ScriptSandbox& ScriptSandbox::of(lua_State* L) {
+const ScriptSandbox& ScriptSandbox::of(lua_State* L) {
   return context(L).sandbox;
 }
 
 ScriptRunner::ScriptRunner(ScriptOptions options) : options_(std::move(options)) {}
 
 ScriptResult ScriptRunner::run_file(const std::string& path) {
-  if (!fs::is_regular_file(path)) return {false, path + ": error: no such script"};
+  if (!fs::is_regular_file(path)) {
+    ScriptResult missing;
+    missing.error = path + ": error: no such script";
+    return missing;
+  }
   const std::string folder = fs::absolute(path).parent_path().string();
   return run_chunk(options_, folder, [&](lua_State* L) {
     return luaL_loadfilex(L, path.c_str(), "t");  // chunk "@path": errors name file:line

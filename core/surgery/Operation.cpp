@@ -24,14 +24,7 @@ Overloaded(Ts...) -> Overloaded<Ts...>;
 
 [[noreturn]] void fail(const std::string& message) { throw std::invalid_argument(message); }
 
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
+std::string quoted(const std::string& s) { return lua_quoted(s); }
 
 int muscle_index(const Model& model, const std::string& name) {
   const int m = model.find_muscle(name);
@@ -163,6 +156,25 @@ std::vector<std::pair<int, int>> restored_functions(const Model& model, const Mo
 }
 
 }  // namespace
+
+std::string lua_quoted(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (byte < 0x20 || byte == 0x7f) {
+      // Three decimal digits always, so that a digit after the escape stays apart.
+      char escape[5];
+      std::snprintf(escape, sizeof escape, "\\%03u", static_cast<unsigned>(byte));
+      out += escape;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
 
 // ---------------------------------------------------------------------------
 // Numbers

@@ -259,6 +259,9 @@ ModelPart part_changed_by(const Model& model, const Operation& op);  // after va
 // (`m:lengthen_tendon("SOL", 0.01)`). `model` gives coordinate kinds for units.
 std::string to_lua(const Model& model, const Operation& op);
 
+// `text` as a Lua string literal (quotes, backslashes and control bytes escaped).
+std::string lua_quoted(const std::string& text);
+
 // Numbers as the procedure prints them: the shortest text that reads back
 // (as Lua's tonumber does) as exactly `value`.
 std::string lua_number(double value);

@@ -48,7 +48,7 @@ TEST_F(Sandbox, DangerousFunctionsAreAbsent) {
   expect_refused("os.execute('true')", "attempt to call a nil value (field 'execute')");
   expect_refused("io.popen('ls')", "attempt to call a nil value (field 'popen')");
   expect_refused("package.loadlib('x', 'y')", "attempt to index a nil value (global 'package')");
-  expect_refused("dofile('/etc/passwd')", "attempt to call a nil value (global 'dofile')");
+  expect_refused("dofile('/etc/passwd')", "reading /etc/passwd is not allowed");
   expect_refused("os.exit(3)", "attempt to call a nil value (field 'exit')");
   expect_refused("os.remove('x')", "attempt to call a nil value (field 'remove')");
 }
