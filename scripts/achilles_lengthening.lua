@@ -6,8 +6,8 @@
 -- knee extended (0 deg), other coordinates 0, before and after; and the moments and
 -- forces at the Chapter 5 body position (Figure 5.1: 10 deg dorsiflexion, 20 deg
 -- knee flexion, 10 deg hip flexion, all other angles 0).
--- Run: reconsim run scripts/achilles_lengthening.lua --out DIR -- DIR
--- Writes under DIR (arg[1], default "out"):
+-- Run: reconsim run scripts/achilles_lengthening.lua --out DIR
+-- Writes into DIR (--out, default "out"):
 --   achilles_pre_ankle_pf.csv, achilles_plus1cm_ankle_pf.csv,
 --   achilles_plus2cm_ankle_pf.csv   (x = ankle angle deg, y = ankle_pf sum N m,
 --                                    one column per group member)
@@ -19,7 +19,6 @@
 --       with the pre curve dashed; drawn only by the reconsim program built with
 --       the render layer; docs/plots.md)
 local rs = require("reconsim")
-local out = arg[1] or "out"
 
 local achilles = {"SOL", "MEDGAS", "LATGAS"}
 local conditions = {
@@ -44,8 +43,8 @@ local function plot(name)
                     groups = "ankle_pf", width = 900, height = 600,
                     title = "ankle plantarflexion moment, Achilles " .. name,
                     compare = pre_plot, compare_label = pre_plot and "pre" or nil,
-                    files = {out .. "/achilles_" .. name .. "_ankle_pf.png",
-                             out .. "/achilles_" .. name .. "_ankle_pf.pdf"}}
+                    files = {"achilles_" .. name .. "_ankle_pf.png",
+                             "achilles_" .. name .. "_ankle_pf.pdf"}}
   pre_plot = pre_plot or p
 end
 local summary = {chapter5_pose = {hip_flexion = 10, knee_angle = -20, ankle_angle = 10},
@@ -56,7 +55,7 @@ for _, c in ipairs(conditions) do
   end
   pose(m, 0, 0, 0)
   local curve = m:sweep{coord = "ankle_angle", from = -40, to = 30, step = 1, group = "ankle_pf"}
-  rs.write_csv(out .. "/achilles_" .. c.name .. "_ankle_pf.csv", curve)
+  rs.write_csv("achilles_" .. c.name .. "_ankle_pf.csv", curve)
   plot(c.name)
   local peak, at = math.huge, nil  -- plantarflexion moments are negative
   for i = 1, #curve.x do
@@ -76,4 +75,4 @@ for _, c in ipairs(conditions) do
     for _ = 1, #achilles do m:undo() end  -- back to the nominal model
   end
 end
-rs.write_json(out .. "/achilles_lengthening.json", summary)
+rs.write_json("achilles_lengthening.json", summary)

@@ -28,9 +28,9 @@
 -- 31 angles over section 6.3.3's range (15 deg of adduction to 45 of abduction),
 -- shifted by one degree so that they hold the anatomical position, 0.
 --
--- Run: reconsim run scripts/chiari_osteotomy.lua --out DIR -- DIR [ANG DIS ROT]
+-- Run: reconsim run scripts/chiari_osteotomy.lua --out DIR [-- ANG DIS ROT]
 -- (the example technique; default 30 deg, 0.015 m, 10 deg).
--- Writes under DIR (arg[1], default "out"):
+-- Writes into DIR (--out, default "out"):
 --   chiari_pre.csv, chiari_post.csv  x = hip abduction (deg), y = abductor moment of
 --       the seven (N m, abduction positive), curves = each muscle's
 --   chiari_family_angulation.csv, chiari_family_displacement.csv,
@@ -45,7 +45,6 @@
 --       hip_adduction (adduction positive, so abduction moments are negative), post
 --       with pre dashed (render layer only; docs/plots.md)
 local rs = require("reconsim")
-local out = arg[1] or "out"
 
 -- Path points of the pelvis segment that lie on the sacrum or the lumbar spine (the
 -- origins of GMAX3, PERI and PSOAS): the cut stops at the sciatic notch and the inner
@@ -60,8 +59,8 @@ local GMED = {GMED1 = true, GMED2 = true, GMED3 = true}
 local ABDUCTION = {from = -14, to = 46, step = 2}  -- hip abduction, degrees
 
 -- The example technique (arguments 2-4 override it).
-local example = {ang = tonumber(arg[2]) or 30, dis = tonumber(arg[3]) or 0.015,
-                 rot = tonumber(arg[4]) or 10}
+local example = {ang = tonumber(arg[1]) or 30, dis = tonumber(arg[2]) or 0.015,
+                 rot = tonumber(arg[3]) or 10}
 -- The sweep's grid: a modest one (bench/bench_osteotomy.cpp runs the 11 x 7 x 7 grid).
 local GRID = {ang = {0, 10, 20, 30, 40, 50}, dis = {0, 0.01, 0.02, 0.03},
               rot = {0, 10, 20, 30}}
@@ -141,7 +140,7 @@ local function at(curves, abduction)
 end
 
 local function write(file, curves)
-  rs.write_csv(out .. "/" .. file, {x = curves.x, y = curves.y, curves = curves.curves})
+  rs.write_csv("" .. file, {x = curves.x, y = curves.y, curves = curves.curves})
 end
 
 -- The abductors' moments about hip_adduction as the plot maker draws them.
@@ -155,8 +154,8 @@ local function plot(tag)
                     title = "Chiari osteotomy, " .. tag .. "-operative: hip abductors "
                         .. "(abduction moments are negative)",
                     compare = pre_plot, compare_label = pre_plot and "pre" or nil,
-                    files = {out .. "/chiari_" .. tag .. ".png",
-                             out .. "/chiari_" .. tag .. ".pdf"}}
+                    files = {"chiari_" .. tag .. ".png",
+                             "chiari_" .. tag .. ".pdf"}}
   pre_plot = pre_plot or p
 end
 
@@ -201,7 +200,7 @@ local function family(parameter, values, file)
     f.curves[label] = abductor_curves().y
     for _ = 1, n do m:undo() end
   end
-  rs.write_csv(out .. "/" .. file, f)
+  rs.write_csv("" .. file, f)
 end
 family("ang", GRID.ang, "chiari_family_angulation.csv")
 family("dis", GRID.dis, "chiari_family_displacement.csv")
@@ -224,4 +223,4 @@ for _, ang in ipairs(GRID.ang) do
   end
 end
 summary.pre_anatomical = pre0
-rs.write_json(out .. "/chiari_osteotomy.json", summary)
+rs.write_json("chiari_osteotomy.json", summary)

@@ -19,8 +19,8 @@
 -- groups hip_inrot and hip_extrot, each member counting in its group's direction)
 -- over hip rotation -20..20 deg, pre and post, for derotations of 10, 20 and 30 deg,
 -- and each muscle's change of muscle-tendon length at the neutral pose.
--- Run: reconsim run scripts/femoral_derotation.lua --out DIR -- DIR
--- Writes under DIR (arg[1], default "out"):
+-- Run: reconsim run scripts/femoral_derotation.lua --out DIR
+-- Writes into DIR (--out, default "out"):
 --   derotation_pre_hip_inrot.csv, derotation_pre_hip_extrot.csv,
 --   derotation_ext{10,20,30}_hip_inrot.csv, derotation_ext{10,20,30}_hip_extrot.csv
 --       x = hip_rotation (deg), y = the group's moment (N m), curves = its members
@@ -29,7 +29,6 @@
 --   derotation_pre.png/.pdf, derotation_ext20.png/.pdf  the two groups' moments, post
 --       with pre dashed (render layer only; docs/plots.md)
 local rs = require("reconsim")
-local out = arg[1] or "out"
 
 local m = rs.load_default()
 -- The shaft axis's two points: the femur's markers shaft_proximal and shaft_distal (the
@@ -67,7 +66,7 @@ local function curves(tag)
   for _, group in ipairs({"hip_inrot", "hip_extrot"}) do
     local s = m:sweep{coord = "hip_rotation", from = ROTATION.from, to = ROTATION.to,
                       step = ROTATION.step, group = group}
-    rs.write_csv(out .. "/derotation_" .. tag .. "_" .. group .. ".csv", s)
+    rs.write_csv("derotation_" .. tag .. "_" .. group .. ".csv", s)
     for i = 1, #s.x do
       if s.x[i] == 0 then at[group] = s.y[i] end
     end
@@ -83,8 +82,8 @@ local function plot(tag)
                     points = 41, groups = {"hip_inrot", "hip_extrot"}, width = 900,
                     height = 600, title = "hip rotation moments, " .. tag,
                     compare = pre_plot, compare_label = pre_plot and "pre" or nil,
-                    files = {out .. "/derotation_" .. tag .. ".png",
-                             out .. "/derotation_" .. tag .. ".pdf"}}
+                    files = {"derotation_" .. tag .. ".png",
+                             "derotation_" .. tag .. ".pdf"}}
   pre_plot = pre_plot or p
 end
 
@@ -114,4 +113,4 @@ for _, d in ipairs(DEROTATIONS) do
   summary.derotations[tag] = result
   m:undo()
 end
-rs.write_json(out .. "/femoral_derotation.json", summary)
+rs.write_json("femoral_derotation.json", summary)

@@ -8,8 +8,8 @@
 -- -10..90 deg, step 1, knee extended; and both moments at the Chapter 5 body
 -- position (Figure 5.1: 10 deg dorsiflexion, 20 deg knee flexion, 10 deg hip
 -- flexion, other angles 0), pre and post.
--- Run: reconsim run scripts/hamstring_lengthening.lua --out DIR -- DIR
--- Writes under DIR (arg[1], default "out"), for CASE in pre, SEMIMEM_plus1cm,
+-- Run: reconsim run scripts/hamstring_lengthening.lua --out DIR
+-- Writes into DIR (--out, default "out"), for CASE in pre, SEMIMEM_plus1cm,
 -- SEMIMEM_plus2cm, SEMITEN_plus1cm, SEMITEN_plus2cm:
 --   hamstring_CASE_knee_bend.csv  (x = knee angle deg, y = knee flexion moment N m)
 --   hamstring_CASE_hip_ext.csv    (x = hip flexion deg, y = hip extension moment N m)
@@ -19,7 +19,6 @@
 --       the curves, the lengthened cases with the pre curve dashed; drawn only by
 --       the reconsim program built with the render layer; docs/plots.md)
 local rs = require("reconsim")
-local out = arg[1] or "out"
 
 local m = rs.load_default()
 local function pose(hip, knee, ankle)
@@ -55,8 +54,8 @@ local function plot(name)
     spec.model, spec.width, spec.height = m, 900, 600
     spec.title = curve .. " moment, " .. name
     spec.compare, spec.compare_label = pre_plots[curve], pre_plots[curve] and "pre" or nil
-    spec.files = {out .. "/hamstring_" .. name .. "_" .. curve .. ".png",
-                  out .. "/hamstring_" .. name .. "_" .. curve .. ".pdf"}
+    spec.files = {"hamstring_" .. name .. "_" .. curve .. ".png",
+                  "hamstring_" .. name .. "_" .. curve .. ".pdf"}
     local p = rs.plot(spec)
     pre_plots[curve] = pre_plots[curve] or p
   end
@@ -69,8 +68,8 @@ for _, c in ipairs(cases) do
   local knee = m:sweep{coord = "knee_angle", from = -90, to = 0, step = 1, group = "knee_bend"}
   pose(0, 0, 0)
   local hip = m:sweep{coord = "hip_flexion", from = -10, to = 90, step = 1, group = "hip_ext"}
-  rs.write_csv(out .. "/hamstring_" .. c.name .. "_knee_bend.csv", knee)
-  rs.write_csv(out .. "/hamstring_" .. c.name .. "_hip_ext.csv", hip)
+  rs.write_csv("hamstring_" .. c.name .. "_knee_bend.csv", knee)
+  rs.write_csv("hamstring_" .. c.name .. "_hip_ext.csv", hip)
   plot(c.name)
   local kp, ka = most_negative(knee)
   local hp, ha = most_negative(hip)
@@ -90,4 +89,4 @@ for _, c in ipairs(cases) do
   end
   summary[c.name] = entry
 end
-rs.write_json(out .. "/hamstring_lengthening.json", summary)
+rs.write_json("hamstring_lengthening.json", summary)

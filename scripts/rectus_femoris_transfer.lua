@@ -15,8 +15,8 @@
 --     transfer: both variants are estimates of the attachment.
 -- Knee -90..0 deg, step 1, hip and ankle at 0: the knee_ext and knee_bend group
 -- moments, RF's own knee moment and its knee moment arm, pre and post.
--- Run: reconsim run scripts/rectus_femoris_transfer.lua --out DIR -- DIR
--- Writes under DIR (arg[1], default "out"), for CASE in pre, insertion_only,
+-- Run: reconsim run scripts/rectus_femoris_transfer.lua --out DIR
+-- Writes into DIR (--out, default "out"), for CASE in pre, insertion_only,
 -- sartorius_path:
 --   rf_CASE_knee_ext.csv, rf_CASE_knee_bend.csv   (group moments, N m)
 --   rf_CASE_rf_moment.csv                          (RF's knee moment, N m)
@@ -29,7 +29,6 @@
 --   rf_CASE_knee_moments.png/.pdf     (the knee_ext and knee_bend group moments and
 --       RF's own, likewise)
 local rs = require("reconsim")
-local out = arg[1] or "out"
 
 local SAR_INSERTION = {0.0243, -0.084, -0.0252}
 local SAR_FEMUR = {-0.003, -0.3568, -0.0421}
@@ -52,10 +51,10 @@ local function curves(tag)
   local bend = sw{group = "knee_bend"}
   local rf = sw{muscles = {"RF"}}
   local arm = sw{muscles = {"RF"}, quantity = "moment_arm"}
-  rs.write_csv(out .. "/rf_" .. tag .. "_knee_ext.csv", ext)
-  rs.write_csv(out .. "/rf_" .. tag .. "_knee_bend.csv", bend)
-  rs.write_csv(out .. "/rf_" .. tag .. "_rf_moment.csv", rf)
-  rs.write_csv(out .. "/rf_" .. tag .. "_rf_moment_arm.csv", arm)
+  rs.write_csv("rf_" .. tag .. "_knee_ext.csv", ext)
+  rs.write_csv("rf_" .. tag .. "_knee_bend.csv", bend)
+  rs.write_csv("rf_" .. tag .. "_rf_moment.csv", rf)
+  rs.write_csv("rf_" .. tag .. "_rf_moment_arm.csv", arm)
   local at = {}
   for i = 1, #ext.x do
     local x = ext.x[i]
@@ -83,8 +82,8 @@ local function plot(tag)
     spec.model, spec.coord, spec.from, spec.to, spec.points = m, "knee_angle", -90, 0, 91
     spec.width, spec.height = 900, 600
     spec.compare, spec.compare_label = pre_plots[name], pre_plots[name] and "pre" or nil
-    spec.files = {out .. "/rf_" .. tag .. "_" .. name .. ".png",
-                  out .. "/rf_" .. tag .. "_" .. name .. ".pdf"}
+    spec.files = {"rf_" .. tag .. "_" .. name .. ".png",
+                  "rf_" .. tag .. "_" .. name .. ".pdf"}
     local p = rs.plot(spec)
     pre_plots[name] = pre_plots[name] or p
   end
@@ -107,4 +106,4 @@ m:add_point("RF", 4, {segment = "tibia", point = SAR_TIBIA[2]})
 summary.sartorius_path = curves("sartorius_path")
 plot("sartorius_path")
 summary.sartorius_path.procedure = m:procedure()
-rs.write_json(out .. "/rectus_femoris_transfer.json", summary)
+rs.write_json("rectus_femoris_transfer.json", summary)

@@ -7,8 +7,8 @@
 -- the muscle's active force curve over its main coordinate (MEDGAS: ankle -40..30
 -- deg with the knee extended; RF, SEMITEN, GRA: knee -90..0 deg with hip and ankle
 -- at 0), step 1, and the peak active force and the angle of the peak.
--- Run: reconsim run scripts/tendon_sensitivity.lua --out DIR -- DIR
--- Writes under DIR (arg[1], default "out"):
+-- Run: reconsim run scripts/tendon_sensitivity.lua --out DIR
+-- Writes into DIR (--out, default "out"):
 --   sensitivity_MUSCLE_CONDITION.csv  (x = angle deg, y = active force N), for
 --       MUSCLE in MEDGAS, RF, SEMITEN, GRA and CONDITION in nominal, tendon_plus5,
 --       tendon_minus5, fiber_plus5, fiber_minus5
@@ -20,7 +20,6 @@
 --       of the four changes; drawn only by the reconsim program built with the
 --       render layer; docs/plots.md)
 local rs = require("reconsim")
-local out = arg[1] or "out"
 
 local muscles = {
   {name = "MEDGAS", coord = "ankle_angle", from = -40, to = 30},
@@ -56,7 +55,7 @@ for _, spec in ipairs(muscles) do
           ankle_angle = 0, subtalar_angle = 0, mtp_angle = 0}
     local t = m:sweep{coord = spec.coord, from = spec.from, to = spec.to, step = 1,
                       quantity = "active_force", muscles = {spec.name}}
-    rs.write_csv(out .. "/sensitivity_" .. spec.name .. "_" .. c.name .. ".csv", t)
+    rs.write_csv("sensitivity_" .. spec.name .. "_" .. c.name .. ".csv", t)
     if rs.plot_data and c.apply then changed[c.name] = rs.plot_data(plot_spec()) end
     local best, at = -math.huge, nil
     for i = 1, #t.x do
@@ -80,10 +79,10 @@ for _, spec in ipairs(muscles) do
     local p = plot_spec()
     p.title, p.width, p.height = spec.name .. " active force, nominal and 5% changes", 900, 600
     p.snapshots = changed
-    p.files = {out .. "/sensitivity_" .. spec.name .. ".png",
-               out .. "/sensitivity_" .. spec.name .. ".pdf"}
+    p.files = {"sensitivity_" .. spec.name .. ".png",
+               "sensitivity_" .. spec.name .. ".pdf"}
     rs.plot(p)
   end
   summary[spec.name] = entry
 end
-rs.write_json(out .. "/tendon_sensitivity.json", summary)
+rs.write_json("tendon_sensitivity.json", summary)

@@ -23,8 +23,8 @@
 -- Pose: knee extended (0), other coordinates 0; ankle -40..30 deg, step 1.
 -- Dorsiflexion moment = the ankle_df group's dorsiflexing members plus TIBPOST when
 -- its moment dorsiflexes (TIBPOST is not a member of ankle_df in the model).
--- Run: reconsim run scripts/tibialis_posterior_transfer.lua --out DIR -- DIR
--- Writes under DIR (arg[1], default "out"):
+-- Run: reconsim run scripts/tibialis_posterior_transfer.lua --out DIR
+-- Writes into DIR (--out, default "out"):
 --   tibpost_pre_ankle_pf.csv, tibpost_post_ankle_pf.csv   (ankle_pf group sweep)
 --   tibpost_pre_ankle_df.csv, tibpost_post_ankle_df.csv   (y = dorsiflexion moment
 --       as above; curves = ankle_df members and TIBPOST)
@@ -39,7 +39,6 @@
 --       own versus ankle angle, post with the pre curves dashed; render layer only;
 --       docs/plots.md)
 local rs = require("reconsim")
-local out = arg[1] or "out"
 
 local m = rs.load_default()
 local function neutral()
@@ -70,9 +69,9 @@ local function curves(tag)
   end
   local tp = m:sweep{coord = sweep.coord, from = sweep.from, to = sweep.to, step = sweep.step,
                      muscles = {"TIBPOST"}}
-  rs.write_csv(out .. "/tibpost_" .. tag .. "_ankle_pf.csv", pf)
-  rs.write_csv(out .. "/tibpost_" .. tag .. "_ankle_df.csv", df)
-  rs.write_csv(out .. "/tibpost_" .. tag .. "_tibpost.csv", tp)
+  rs.write_csv("tibpost_" .. tag .. "_ankle_pf.csv", pf)
+  rs.write_csv("tibpost_" .. tag .. "_ankle_df.csv", df)
+  rs.write_csv("tibpost_" .. tag .. "_tibpost.csv", tp)
   local at = {}
   for i = 1, #pf.x do
     if pf.x[i] == 0 or pf.x[i] == -20 or pf.x[i] == 10 then
@@ -87,7 +86,7 @@ end
 local function picture(tag)
   if not rs.render then return end  -- a build without the render layer
   neutral()
-  rs.render{model = m, file = out .. "/tibpost_" .. tag .. ".png", view = "medial",
+  rs.render{model = m, file = "tibpost_" .. tag .. ".png", view = "medial",
             width = 1200, height = 900, highlight = {"TIBPOST"}}
 end
 
@@ -101,8 +100,8 @@ local function plot(tag)
                     width = 900, height = 600,
                     title = "ankle moments, " .. tag .. "-operative",
                     compare = pre_plot, compare_label = pre_plot and "pre" or nil,
-                    files = {out .. "/tibpost_" .. tag .. "_moments.png",
-                             out .. "/tibpost_" .. tag .. "_moments.pdf"}}
+                    files = {"tibpost_" .. tag .. "_moments.png",
+                             "tibpost_" .. tag .. "_moments.pdf"}}
   pre_plot = pre_plot or p
 end
 
@@ -131,4 +130,17 @@ summary.tibpost_path = {
   {segment = "calcn", point = {0.1000, 0.0300, 0.0000}},
 }
 summary.procedure = m:procedure()
-rs.write_json(out .. "/tibialis_posterior_transfer.json", summary)
+rs.write_json("tibialis_posterior_transfer.json", summary)
+
+-- What the terminal shows: the moments before and after at three ankle angles, and
+-- where the files are.
+print("Tibialis posterior transfer with Achilles lengthening (Delp 1990, 4.7)")
+print(string.format("  %-12s %-16s %10s %10s", "ankle (deg)", "moment (N m)", "before", "after"))
+for _, angle in ipairs({-20, 0, 10}) do
+  local key = string.format("ankle_%d", angle)
+  for _, what in ipairs({"plantarflexion", "dorsiflexion", "tibpost"}) do
+    print(string.format("  %-12d %-16s %10.2f %10.2f", angle, what,
+                        summary.pre[key][what], summary.post[key][what]))
+  end
+end
+print("Files written to " .. rs.output_folder())

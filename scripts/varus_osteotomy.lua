@@ -18,8 +18,8 @@
 -- GMIN1-3 and TFL about hip_adduction, sign turned so that abduction is positive, over
 -- hip abduction -14..46 deg (step 2), pre and post, for varus angles 10, 20 and 30 deg,
 -- and the muscles' length changes at the neutral pose.
--- Run: reconsim run scripts/varus_osteotomy.lua --out DIR -- DIR
--- Writes under DIR (arg[1], default "out"):
+-- Run: reconsim run scripts/varus_osteotomy.lua --out DIR
+-- Writes into DIR (--out, default "out"):
 --   varus_pre.csv, varus_10.csv, varus_20.csv, varus_30.csv
 --       x = hip abduction (deg), y = the abductors' moment (N m), curves = each muscle's
 --   varus_osteotomy.json  the landmarks, the moments at 0 and 20 deg of abduction pre
@@ -29,7 +29,6 @@
 --   varus_pre.png/.pdf, varus_20.png/.pdf  the abductors' moments about hip_adduction
 --       (abduction negative), post with pre dashed (render layer only; docs/plots.md)
 local rs = require("reconsim")
-local out = arg[1] or "out"
 
 local m = rs.load_default()
 -- The shaft axis's two points: the femur's markers shaft_proximal and shaft_distal (the
@@ -81,7 +80,7 @@ local function curves(tag)
     for _, mu in ipairs(ABDUCTORS) do r.curves[mu][i] = -s.curves[mu][j] end
     at[string.format("abduction_%d", r.x[i])] = r.y[i]
   end
-  rs.write_csv(out .. "/varus_" .. tag .. ".csv", r)
+  rs.write_csv("varus_" .. tag .. ".csv", r)
   return at
 end
 
@@ -95,7 +94,7 @@ local function plot(tag)
                     title = "hip abductors' active moment about hip_adduction, " .. tag ..
                         " (abduction is negative)",
                     compare = pre_plot, compare_label = pre_plot and "pre" or nil,
-                    files = {out .. "/varus_" .. tag .. ".png", out .. "/varus_" .. tag .. ".pdf"}}
+                    files = {"varus_" .. tag .. ".png", "varus_" .. tag .. ".pdf"}}
   pre_plot = pre_plot or p
 end
 
@@ -135,4 +134,4 @@ for _, v in ipairs(VARUS) do
   summary.varus["varus_" .. tag] = result
   m:undo()
 end
-rs.write_json(out .. "/varus_osteotomy.json", summary)
+rs.write_json("varus_osteotomy.json", summary)

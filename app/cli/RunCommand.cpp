@@ -19,7 +19,9 @@ void add_run_command(CLI::App& app, int& status) {
   };
   auto o = std::make_shared<Options>();
   command->add_option("SCRIPT", o->script, "the Lua script")->required();
-  command->add_option("--out", o->out, "the folder the script may write into (default: out)");
+  command->add_option("--out", o->out,
+                      "the script's output folder: it writes only there, and relative paths it "
+                      "writes land there (default: out)");
   command->add_option("--timeout", o->timeout, "stop the script after this many seconds")
       ->check(CLI::PositiveNumber);
   command->add_option("--max-memory", o->max_memory_mb, "the script's memory limit in MB")

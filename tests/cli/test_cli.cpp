@@ -238,16 +238,16 @@ TEST_F(Cli, RunExecutesAScriptAndReportsErrorsWithFileAndLine) {
   const fs::path script = dir_ / "ok.lua";
   std::ofstream(script) << "local m = reconsim.load_default()\n"
                            "m:lengthen_tendon('SOL', 0.01)\n"
-                           "reconsim.write_json(arg[1] .. '/r.json', {force = m:muscle('SOL'):force()})\n"
-                           "m:save_procedure(arg[1] .. '/procedure.lua')\n";
+                           "reconsim.write_json('r.json', {force = m:muscle('SOL'):force()})\n"
+                           "m:save_procedure('procedure.lua')\n";
   const std::string out = (dir_ / "out").string();
-  CommandResult r = run("run '" + script.string() + "' --out '" + out + "' -- '" + out + "'");
+  CommandResult r = run("run '" + script.string() + "' --out '" + out + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string first = slurp(dir_ / "out" / "r.json");
   EXPECT_NE(first.find("\"force\":"), std::string::npos);
   EXPECT_NE(slurp(dir_ / "out" / "procedure.lua").find("m:lengthen_tendon(\"SOL\", 0.01)"),
             std::string::npos);
-  r = run("run '" + script.string() + "' --out '" + out + "' -- '" + out + "'");
+  r = run("run '" + script.string() + "' --out '" + out + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(slurp(dir_ / "out" / "r.json"), first);  // byte-identical on a second run
 

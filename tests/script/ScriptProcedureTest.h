@@ -1,5 +1,5 @@
 // Running the surgery procedures of scripts/ as a user does (`reconsim run` with an
-// output folder), for the tests that check their results: each script runs twice,
+// output folder and no arguments), for the tests that check their results: each script runs twice,
 // into out/ and again/, and both runs must succeed and write the same files, byte
 // for byte.
 #pragma once
@@ -75,7 +75,6 @@ class ScriptProcedureTest : public ::testing::Test {
       options.default_model = shipped_model_dir();
       options.read_dirs = {shipped_model_dir()};
       options.output_dir = out.string();
-      options.arguments = {out.string()};
       const ScriptResult result = ScriptRunner(options).run_file(script);
       ASSERT_TRUE(result.ok) << result.error;
     }
