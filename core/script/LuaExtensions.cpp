@@ -38,7 +38,9 @@ LuaModelView check_lua_model(lua_State* L, int index) {
 }
 
 std::string lua_writable_path(lua_State* L, const std::string& path) {
-  return ScriptSandbox::of(L).writable(path);
+  const std::string full = ScriptSandbox::of(L).writable(path);
+  std::filesystem::create_directories(std::filesystem::path(full).parent_path());
+  return full;
 }
 
 std::string lua_readable_path(lua_State* L, const std::string& path) {

@@ -39,7 +39,8 @@ struct LuaModelView {
 LuaModelView check_lua_model(lua_State* L, int index);
 
 // The sandbox's verdict on a path, as an absolute path; throws std::runtime_error
-// naming the rule when the script may not write (read) there.
+// naming the rule when the script may not write (read) there. A relative path is
+// written in the output folder (and its folder made) and read beside the script.
 std::string lua_writable_path(lua_State* L, const std::string& path);
 std::string lua_readable_path(lua_State* L, const std::string& path);
 

@@ -234,6 +234,28 @@ TEST_F(Cli, EvalAndSweepRejectBadArguments) {
 }
 
 
+// The procedure a script saves is a script of its own: `reconsim run` replays it on
+// the model it was made on and saves the same model the session had.
+TEST_F(Cli, ASavedProcedureReplaysWithReconsimRun) {
+  const fs::path script = dir_ / "edit.lua";
+  std::ofstream(script) << "local m = reconsim.load_default()\n"
+                           "m:lengthen_tendon('SOL', 0.01)\n"
+                           "m:transfer('TIBPOST', {segment = 'calcn', point = {0.1, 0.03, 0}})\n"
+                           "m:muscle('RF').max_force = 900\n"
+                           "m:save('direct')\n"
+                           "m:save_procedure('procedure.lua')\n";
+  CommandResult r = run("run '" + script.string() + "' --out '" + (dir_ / "out").string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = run("run '" + (dir_ / "out/procedure.lua").string() + "' --out '" +
+          (dir_ / "again").string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err << slurp(dir_ / "out/procedure.lua");
+  for (const char* file : {"model.jnt", "model.msl"}) {
+    const std::string replayed = slurp(dir_ / "again" / file);
+    EXPECT_FALSE(replayed.empty()) << file;
+    EXPECT_EQ(replayed, slurp(dir_ / "out/direct" / file)) << file;
+  }
+}
+
 TEST_F(Cli, RunExecutesAScriptAndReportsErrorsWithFileAndLine) {
   const fs::path script = dir_ / "ok.lua";
   std::ofstream(script) << "local m = reconsim.load_default()\n"
