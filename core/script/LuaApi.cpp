@@ -10,6 +10,7 @@
 #include "model/Sweep.h"
 #include "script/LuaBinding.h"
 #include "script/LuaExtensions.h"
+#include "script/LuaRunApi.h"
 #include "script/ScriptRunner.h"
 
 namespace reconsim {
@@ -458,6 +459,8 @@ const luaL_Reg kModuleFunctions[] = {{"load_default", protect<load_default>},
                                      {"load", protect<load>},
                                      {"write_csv", protect<write_csv>},
                                      {"write_json", protect<write_json>},
+                                     {"output_folder", protect<output_folder>},
+                                     {"document", protect<document>},
                                      {nullptr, nullptr}};
 
 }  // namespace

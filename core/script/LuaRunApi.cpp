@@ -6,8 +6,10 @@
 namespace reconsim {
 
 namespace {
-
 const char* const kDocumentKey = "reconsim.document";
+}  // namespace
+
+namespace lua {
 
 // reconsim.output_folder(): the absolute folder relative writes land in (--out).
 int output_folder(lua_State* L) {
@@ -26,20 +28,13 @@ int document(lua_State* L) {
                       "reconsim.document(): no document is open (a script run by `reconsim "
                       "run` loads its model with reconsim.load_default() or reconsim.load())");
   }
-  lua::push_model(L, *options.document, options.document_folder, options.document_source);
+  push_model(L, *options.document, options.document_folder, options.document_source);
   lua_pushvalue(L, -1);
   lua_setfield(L, LUA_REGISTRYINDEX, kDocumentKey);
   return 1;
 }
 
-}  // namespace
-
-void add_run_functions(lua_State* L, int module) {
-  lua_pushcfunction(L, lua::protect<output_folder>);
-  lua_setfield(L, module, "output_folder");
-  lua_pushcfunction(L, lua::protect<document>);
-  lua_setfield(L, module, "document");
-}
+}  // namespace lua
 
 std::vector<Operation> document_operations(lua_State* L) {
   std::vector<Operation> operations;

@@ -1,6 +1,6 @@
 // The functions that tell a script about its own run: reconsim.output_folder() and
-// reconsim.document() (the model a host has open). ScriptRunner adds them to the
-// module and collects what the script did to the document.
+// reconsim.document() (the model a host has open), and what the script did to the
+// document, which ScriptRunner hands back to the host.
 #pragma once
 
 #include <vector>
@@ -11,8 +11,10 @@ struct lua_State;
 
 namespace reconsim {
 
-// Sets output_folder and document in the module table at stack index `module`.
-void add_run_functions(lua_State* L, int module);
+namespace lua {
+int output_folder(lua_State* L);  // reconsim.output_folder()
+int document(lua_State* L);       // reconsim.document()
+}  // namespace lua
 
 // The operations the script applied to reconsim.document(), net of its undos
 // (none when it never asked for the document).

@@ -360,7 +360,6 @@ ScriptResult run_chunk(const ScriptOptions& options, const std::string& script_d
   lua_setfield(L, LUA_REGISTRYINDEX, kContextKey);
   open_sandboxed_libraries(L);
   open_reconsim_api(L);  // leaves the module table on the stack
-  add_run_functions(L, lua_gettop(L));
   lua_pushvalue(L, -1);
   lua_setglobal(L, "reconsim");
   lua_getfield(L, LUA_REGISTRYINDEX, "reconsim.loaded");
