@@ -3,6 +3,7 @@ find_package(CLI11 REQUIRED)
 # The command-line front end; works without a display.
 add_library(reconsim_cli STATIC
   cli/ResourcePaths.cpp
+  cli/CommandLine.cpp
   cli/InfoCommand.cpp
   cli/CheckCommand.cpp
   cli/ConvertCommand.cpp

@@ -5,10 +5,8 @@
 #include <set>
 #include <string>
 
-#include "cli/Commands.h"
-#include "cli/LuaMotionFunctions.h"
+#include "cli/CommandLine.h"
 #ifdef RECONSIM_HAVE_RENDER
-#include "cli/LuaRenderFunctions.h"
 #include "render/OsteotomyBones.h"
 #endif
 #ifdef RECONSIM_HAVE_GUI
@@ -33,23 +31,13 @@ int main(int argc, char** argv) {
   CLI::App app{"ReconSim: design musculoskeletal surgery on SIMM models", "reconsim"};
   app.footer("With no command (or `reconsim gui [MODEL...]`) the graphical host opens.");
   int status = 0;
-  reconsim::add_info_command(app, status);
-  reconsim::add_check_command(app, status);
-  reconsim::add_convert_command(app, status);
-  reconsim::add_eval_command(app, status);
-  reconsim::add_sweep_command(app, status);
-  reconsim::add_run_command(app, status);
-  reconsim::add_motion_command(app, status);
-  reconsim::add_motion_lua_functions();
+  reconsim::add_all_commands(app, status);
+  reconsim::add_program_lua_functions();
 #ifdef RECONSIM_HAVE_RENDER
   // Osteotomies cut the bone surfaces too, in scripts and in the host.
   reconsim::render::install_osteotomy_bone_cutter();
-  reconsim::add_render_command(app, status);
-  reconsim::add_animate_command(app, status);
-  reconsim::add_render_lua_functions();
 #endif
 #ifdef RECONSIM_HAVE_GUI
-  reconsim::add_plugins_command(app, status);
   std::set<std::string> commands;
   for (const CLI::App* sub : app.get_subcommands({})) commands.insert(sub->get_name());
   if (wants_gui(argc, argv, commands)) {

@@ -40,7 +40,7 @@ local m = rs.load_default()
 local pre_plot
 local function plot(name)
   if not rs.plot then return end  -- a build without the render layer
-  local p = rs.plot{model = m, coord = "ankle_angle", from = -40, to = 30, points = 71,
+  local p = rs.plot{model = m, coordinate = "ankle_angle", from = -40, to = 30, points = 71,
                     groups = "ankle_pf", width = 900, height = 600,
                     title = "ankle plantarflexion moment, Achilles " .. name,
                     compare = pre_plot, compare_label = pre_plot and "pre" or nil,
@@ -55,7 +55,7 @@ for _, c in ipairs(conditions) do
     for _, mu in ipairs(achilles) do m:lengthen_tendon(mu, c.metres) end
   end
   pose(m, 0, 0, 0)
-  local curve = m:sweep{coord = "ankle_angle", from = -40, to = 30, step = 1, group = "ankle_pf"}
+  local curve = m:sweep{coordinate = "ankle_angle", from = -40, to = 30, step = 1, group = "ankle_pf"}
   rs.write_csv(out .. "/achilles_" .. c.name .. "_ankle_pf.csv", curve)
   plot(c.name)
   local peak, at = math.huge, nil  -- plantarflexion moments are negative

@@ -111,7 +111,7 @@ end
 -- The abductors' moments over hip abduction: x ascending abduction, abduction positive.
 local function abductor_curves()
   anatomical()
-  local s = m:sweep{coord = "hip_adduction", from = -ABDUCTION.to, to = -ABDUCTION.from,
+  local s = m:sweep{coordinate = "hip_adduction", from = -ABDUCTION.to, to = -ABDUCTION.from,
                     step = ABDUCTION.step, quantity = "active_moment", muscles = ABDUCTORS}
   local n = #s.x
   local r = {x = {}, y = {}, curves = {}}
@@ -149,7 +149,7 @@ local pre_plot
 local function plot(tag)
   if not rs.plot then return end  -- a build without the render layer
   anatomical()
-  local p = rs.plot{model = m, coord = "hip_adduction", from = -ABDUCTION.to,
+  local p = rs.plot{model = m, coordinate = "hip_adduction", from = -ABDUCTION.to,
                     to = -ABDUCTION.from, points = 31, quantity = "active_moment",
                     muscles = ABDUCTORS, width = 900, height = 600,
                     title = "Chiari osteotomy, " .. tag .. "-operative: hip abductors "

@@ -65,7 +65,7 @@ local function curves(tag)
   neutral()
   local at = {}
   for _, group in ipairs({"hip_inrot", "hip_extrot"}) do
-    local s = m:sweep{coord = "hip_rotation", from = ROTATION.from, to = ROTATION.to,
+    local s = m:sweep{coordinate = "hip_rotation", from = ROTATION.from, to = ROTATION.to,
                       step = ROTATION.step, group = group}
     rs.write_csv(out .. "/derotation_" .. tag .. "_" .. group .. ".csv", s)
     for i = 1, #s.x do
@@ -79,7 +79,7 @@ local pre_plot
 local function plot(tag)
   if not rs.plot then return end  -- a build without the render layer
   neutral()
-  local p = rs.plot{model = m, coord = "hip_rotation", from = ROTATION.from, to = ROTATION.to,
+  local p = rs.plot{model = m, coordinate = "hip_rotation", from = ROTATION.from, to = ROTATION.to,
                     points = 41, groups = {"hip_inrot", "hip_extrot"}, width = 900,
                     height = 600, title = "hip rotation moments, " .. tag,
                     compare = pre_plot, compare_label = pre_plot and "pre" or nil,

@@ -46,8 +46,8 @@ local pre_plots = {}
 local function plot(name)
   if not rs.plot then return end  -- a build without the render layer
   local plots = {
-    knee_bend = {coord = "knee_angle", from = -90, to = 0, points = 91, groups = "knee_bend"},
-    hip_ext = {coord = "hip_flexion", from = -10, to = 90, points = 101, groups = "hip_ext"},
+    knee_bend = {coordinate = "knee_angle", from = -90, to = 0, points = 91, groups = "knee_bend"},
+    hip_ext = {coordinate = "hip_flexion", from = -10, to = 90, points = 101, groups = "hip_ext"},
   }
   for _, curve in ipairs({"knee_bend", "hip_ext"}) do
     pose(0, 0, 0)
@@ -66,9 +66,9 @@ local summary = {}
 for _, c in ipairs(cases) do
   if c.muscle then m:lengthen_tendon(c.muscle, c.metres) end
   pose(0, 0, 0)
-  local knee = m:sweep{coord = "knee_angle", from = -90, to = 0, step = 1, group = "knee_bend"}
+  local knee = m:sweep{coordinate = "knee_angle", from = -90, to = 0, step = 1, group = "knee_bend"}
   pose(0, 0, 0)
-  local hip = m:sweep{coord = "hip_flexion", from = -10, to = 90, step = 1, group = "hip_ext"}
+  local hip = m:sweep{coordinate = "hip_flexion", from = -10, to = 90, step = 1, group = "hip_ext"}
   rs.write_csv(out .. "/hamstring_" .. c.name .. "_knee_bend.csv", knee)
   rs.write_csv(out .. "/hamstring_" .. c.name .. "_hip_ext.csv", hip)
   plot(c.name)

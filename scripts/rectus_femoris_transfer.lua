@@ -45,7 +45,7 @@ local function curves(tag)
   neutral()
   local range = {from = -90, to = 0, step = 1}
   local function sw(t)
-    t.coord, t.from, t.to, t.step = "knee_angle", range.from, range.to, range.step
+    t.coordinate, t.from, t.to, t.step = "knee_angle", range.from, range.to, range.step
     return m:sweep(t)
   end
   local ext = sw{group = "knee_ext"}
@@ -80,7 +80,7 @@ local function plot(tag)
   }
   for _, name in ipairs({"knee_moment_arm", "knee_moments"}) do
     local spec = plots[name]
-    spec.model, spec.coord, spec.from, spec.to, spec.points = m, "knee_angle", -90, 0, 91
+    spec.model, spec.coordinate, spec.from, spec.to, spec.points = m, "knee_angle", -90, 0, 91
     spec.width, spec.height = 900, 600
     spec.compare, spec.compare_label = pre_plots[name], pre_plots[name] and "pre" or nil
     spec.files = {out .. "/rf_" .. tag .. "_" .. name .. ".png",

@@ -23,10 +23,10 @@ local rs = require("reconsim")
 local out = arg[1] or "out"
 
 local muscles = {
-  {name = "MEDGAS", coord = "ankle_angle", from = -40, to = 30},
-  {name = "RF", coord = "knee_angle", from = -90, to = 0},
-  {name = "SEMITEN", coord = "knee_angle", from = -90, to = 0},
-  {name = "GRA", coord = "knee_angle", from = -90, to = 0},
+  {name = "MEDGAS", coordinate = "ankle_angle", from = -40, to = 30},
+  {name = "RF", coordinate = "knee_angle", from = -90, to = 0},
+  {name = "SEMITEN", coordinate = "knee_angle", from = -90, to = 0},
+  {name = "GRA", coordinate = "knee_angle", from = -90, to = 0},
 }
 local conditions = {
   {name = "nominal"},
@@ -40,21 +40,21 @@ local m = rs.load_default()
 local summary = {}
 for _, spec in ipairs(muscles) do
   local h = m:muscle(spec.name)
-  local entry = {coordinate = spec.coord,
+  local entry = {coordinate = spec.coordinate,
                  tendon_slack_length = h.tendon_slack_length,
                  optimal_fiber_length = h.optimal_fiber_length,
                  conditions = {}}
   local nominal_peak
   local changed = {}  -- the curves of the changed conditions, for the plot
   local function plot_spec()
-    return {model = m, coord = spec.coord, from = spec.from, to = spec.to,
+    return {model = m, coordinate = spec.coordinate, from = spec.from, to = spec.to,
             points = spec.to - spec.from + 1, quantity = "active_force", muscles = spec.name}
   end
   for _, c in ipairs(conditions) do
     if c.apply then c.apply(m, spec.name) end
     m:set{hip_flexion = 0, hip_adduction = 0, hip_rotation = 0, knee_angle = 0,
           ankle_angle = 0, subtalar_angle = 0, mtp_angle = 0}
-    local t = m:sweep{coord = spec.coord, from = spec.from, to = spec.to, step = 1,
+    local t = m:sweep{coordinate = spec.coordinate, from = spec.from, to = spec.to, step = 1,
                       quantity = "active_force", muscles = {spec.name}}
     rs.write_csv(out .. "/sensitivity_" .. spec.name .. "_" .. c.name .. ".csv", t)
     if rs.plot_data and c.apply then changed[c.name] = rs.plot_data(plot_spec()) end

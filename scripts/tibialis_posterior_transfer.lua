@@ -54,10 +54,10 @@ df_list[#df_list + 1] = "TIBPOST"
 
 local function curves(tag)
   neutral()
-  local sweep = {coord = "ankle_angle", from = -40, to = 30, step = 1}
-  local pf = m:sweep{coord = sweep.coord, from = sweep.from, to = sweep.to, step = sweep.step,
+  local sweep = {coordinate = "ankle_angle", from = -40, to = 30, step = 1}
+  local pf = m:sweep{coordinate = sweep.coordinate, from = sweep.from, to = sweep.to, step = sweep.step,
                      group = "ankle_pf"}
-  local df = m:sweep{coord = sweep.coord, from = sweep.from, to = sweep.to, step = sweep.step,
+  local df = m:sweep{coordinate = sweep.coordinate, from = sweep.from, to = sweep.to, step = sweep.step,
                      muscles = df_list}
   -- y: only members that dorsiflex count
   for i = 1, #df.x do
@@ -68,7 +68,7 @@ local function curves(tag)
     end
     df.y[i] = s
   end
-  local tp = m:sweep{coord = sweep.coord, from = sweep.from, to = sweep.to, step = sweep.step,
+  local tp = m:sweep{coordinate = sweep.coordinate, from = sweep.from, to = sweep.to, step = sweep.step,
                      muscles = {"TIBPOST"}}
   rs.write_csv(out .. "/tibpost_" .. tag .. "_ankle_pf.csv", pf)
   rs.write_csv(out .. "/tibpost_" .. tag .. "_ankle_df.csv", df)
@@ -96,7 +96,7 @@ local pre_plot
 local function plot(tag)
   if not rs.plot then return end  -- a build without the render layer
   neutral()
-  local p = rs.plot{model = m, coord = "ankle_angle", from = -40, to = 30, points = 71,
+  local p = rs.plot{model = m, coordinate = "ankle_angle", from = -40, to = 30, points = 71,
                     groups = {"ankle_pf", "ankle_df"}, muscles = {"TIBPOST"},
                     width = 900, height = 600,
                     title = "ankle moments, " .. tag .. "-operative",

@@ -69,7 +69,7 @@ end
 -- moments by angle ("abduction_20").
 local function curves(tag)
   neutral()
-  local s = m:sweep{coord = "hip_adduction", from = -ABDUCTION.to, to = -ABDUCTION.from,
+  local s = m:sweep{coordinate = "hip_adduction", from = -ABDUCTION.to, to = -ABDUCTION.from,
                     step = ABDUCTION.step, quantity = "active_moment", muscles = ABDUCTORS}
   local n = #s.x
   local r = {x = {}, y = {}, curves = {}}
@@ -89,7 +89,7 @@ local pre_plot
 local function plot(tag)
   if not rs.plot then return end  -- a build without the render layer
   neutral()
-  local p = rs.plot{model = m, coord = "hip_adduction", from = -ABDUCTION.to,
+  local p = rs.plot{model = m, coordinate = "hip_adduction", from = -ABDUCTION.to,
                     to = -ABDUCTION.from, points = 31, quantity = "active_moment",
                     muscles = ABDUCTORS, width = 900, height = 600,
                     title = "hip abductors' active moment about hip_adduction, " .. tag ..

@@ -32,12 +32,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string joined(const std::vector<std::string>& names) {
-  std::string text;
-  for (const std::string& n : names) text += (text.empty() ? "" : ", ") + n;
-  return text;
-}
-
 // mapping = {hip_flexion_r = "hip_flexion", mtp_angle_r = {"mtp_angle", scale = -1},
 // pelvis_tx = false, knee_angle_r = {coordinate = "knee_angle", offset = 5, optional = true}}:
 // the entries of a mapping file keyed by column, applied in the columns' sorted order.
@@ -114,20 +108,13 @@ CoordinateMapping mapping_from_table(lua_State* L, int index) {
         throw std::invalid_argument(where + ".optional must be true or false");
       }
       lua_pop(L, 1);
-      lua_pushnil(L);
-      while (lua_next(L, item) != 0) {
-        lua_pop(L, 1);
-        const bool known =
-            (lua_type(L, -1) == LUA_TNUMBER && lua_tointeger(L, -1) == 1) ||
-            (lua_type(L, -1) == LUA_TSTRING &&
-             std::set<std::string>{"coordinate", "scale", "offset", "optional"}.count(
-                 lua_tostring(L, -1)));
-        if (!known) {
-          const std::string key = luaL_tolstring(L, -1, nullptr);
-          lua_settop(L, item - 1);
-          throw std::invalid_argument(where + ": unknown key '" + key +
-                                      "' (known: coordinate, scale, offset, optional)");
-        }
+      try {
+        check_lua_table_keys(L, item, "rs.motion mapping entry");
+      } catch (const std::invalid_argument& error) {
+        lua_settop(L, item - 1);
+        // The entry's column, not only the function: "rs.motion: mapping.COLUMN: ...".
+        const std::string message = error.what();
+        throw std::invalid_argument(where + message.substr(message.find(':')));
       }
     } else {
       lua_pop(L, 1);
@@ -158,18 +145,15 @@ void push_strings(lua_State* L, const std::vector<std::string>& values) {
 }
 
 int lua_motion(lua_State* L) {
-  const LuaArgumentTable args(L, "rs.motion",
-                              {"model", "file", "quantity", "muscles", "mapping", "moment_coord",
-                               "csv", "sto", "plot", "width", "height", "quiet"});
+  const LuaArgumentTable args(L, "rs.motion");
   const LuaModelView view = args.model();
   const Model& model = *view.model;
   if (!args.has("file")) throw std::invalid_argument("rs.motion: needs file = \"walk.mot\"");
   const std::string file = lua_readable_path(L, args.string("file", ""));
-  const std::string quantity_name = args.string("quantity", "mt_length");
+  const std::string quantity_name = args.string("quantity", "muscle_tendon_length");
   const std::optional<MotionQuantity> quantity = parse_motion_quantity(quantity_name);
   if (!quantity) {
-    throw std::invalid_argument("rs.motion: unknown quantity '" + quantity_name +
-                                "' (known: " + joined(motion_quantity_names()) + ")");
+    throw std::invalid_argument("rs.motion: " + unknown_motion_quantity_message(quantity_name));
   }
   // The outputs are checked against the sandbox before any work.
   const std::string csv = args.has("csv") ? lua_writable_path(L, args.string("csv", "")) : "";
@@ -209,7 +193,7 @@ int lua_motion(lua_State* L) {
   spec.quantity = *quantity;
   spec.muscles = args.strings("muscles");
   if (spec.muscles.size() == 1 && spec.muscles.front() == "all") spec.muscles.clear();
-  spec.moment_coordinate = args.string("moment_coord", "");
+  spec.moment_coordinate = args.string("moment_coordinate", "");
   MotionSeries series;
   try {
     series = compute_motion_series(model, *view.pose, motion, resolved, spec);
@@ -273,6 +257,11 @@ int lua_motion(lua_State* L) {
 }  // namespace
 
 void add_motion_lua_functions() {
+  add_lua_table_keys({"rs.motion",
+                      {"model", "file", "quantity", "muscles", "mapping", "moment_coordinate",
+                       "csv", "sto", "plot", "width", "height", "quiet"}});
+  // mapping = {COLUMN = {"NAME", scale =, ...}}: the coordinate first, or named.
+  add_lua_table_keys({"rs.motion mapping entry", {"coordinate", "scale", "offset", "optional"}, 1});
   add_lua_module_function("motion", protect_lua_call<lua_motion>);
 }
 

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -16,14 +15,17 @@
 #include "cli/ModelArguments.h"
 #include "plot/PlotData.h"
 #include "render/PlotFiles.h"
+#include "script/CoordinateDirection.h"
 #include "script/LuaExtensions.h"
 
 namespace reconsim {
 
 namespace {
 
-const std::set<std::string> kSpecKeys = {"model",  "quantity", "coord",  "from",    "to",
-                                         "points", "muscles",  "groups", "members", "moment_coord"};
+// The keys of rs.plot_data: what the curves are. rs.plot takes them and its files'.
+const std::vector<std::string> kSpecKeys = {"model",   "quantity",         "coordinate", "from",
+                                            "to",      "points",           "muscles",    "groups",
+                                            "members", "moment_coordinate"};
 
 std::string quantity_names() {
   std::string names;
@@ -45,10 +47,10 @@ PlotData compute_from_arguments(const char* function, const LuaArgumentTable& ar
                                 "' (known: " + quantity_names() + ")");
   }
   spec.quantity = *parsed;
-  if (!args.has("coord")) {
-    throw std::invalid_argument(std::string(function) + ": needs coord = NAME (the x axis)");
+  if (!args.has("coordinate")) {
+    throw std::invalid_argument(std::string(function) + ": needs coordinate = NAME (the x axis)");
   }
-  spec.coordinate = args.string("coord", "");
+  spec.coordinate = args.string("coordinate", "");
   const int c = model.find_coordinate(spec.coordinate);
   if (c < 0) {
     throw std::invalid_argument(std::string(function) + ": unknown coordinate '" + spec.coordinate +
@@ -60,8 +62,11 @@ PlotData compute_from_arguments(const char* function, const LuaArgumentTable& ar
                                : coordinate.range_min;
   spec.to = args.has("to") ? coordinate_from_user(coordinate, args.number("to", 0))
                            : coordinate.range_max;
+  if (args.has("from") || args.has("to")) {
+    require_increasing_range(model, c, spec.from, spec.to, function);
+  }
   spec.points = args.integer("points", spec.points);
-  spec.moment_coordinate = args.string("moment_coord", "");
+  spec.moment_coordinate = args.string("moment_coordinate", "");
   spec.muscles = args.strings("muscles");
   spec.groups = args.strings("groups");
   spec.group_members = args.boolean("members", false);
@@ -187,16 +192,13 @@ void add_snapshots(PlotData& data, std::vector<PlotCurve> curves, const std::str
 }
 
 int lua_plot_data(lua_State* L) {
-  const LuaArgumentTable args(L, "rs.plot_data", kSpecKeys);
+  const LuaArgumentTable args(L, "rs.plot_data");
   push_plot_data(L, compute_from_arguments("rs.plot_data", args));
   return 1;
 }
 
 int lua_plot(lua_State* L) {
-  std::set<std::string> keys = kSpecKeys;
-  keys.insert(
-      {"file", "files", "width", "height", "title", "compare", "compare_label", "snapshots"});
-  const LuaArgumentTable args(L, "rs.plot", keys);
+  const LuaArgumentTable args(L, "rs.plot");
   std::vector<std::string> files;
   if (args.has("file")) files.push_back(args.string("file", ""));
   for (const std::string& f : args.strings("files")) files.push_back(f);
@@ -272,6 +274,13 @@ int lua_plot(lua_State* L) {
 }  // namespace
 
 void add_plot_lua_functions() {
+  add_lua_table_keys({"rs.plot_data", kSpecKeys});
+  std::vector<std::string> plot_keys = kSpecKeys;
+  for (const char* key :
+       {"file", "files", "width", "height", "title", "compare", "compare_label", "snapshots"}) {
+    plot_keys.emplace_back(key);
+  }
+  add_lua_table_keys({"rs.plot", plot_keys});
   add_lua_module_function("plot", protect_lua_call<lua_plot>);
   add_lua_module_function("plot_data", protect_lua_call<lua_plot_data>);
 }

@@ -7,8 +7,8 @@
 #include <lua.h>
 
 #include <memory>
-#include <set>
 #include <stdexcept>
+#include <vector>
 
 #include "cli/LuaPlotFunctions.h"
 #include "cli/ModelArguments.h"
@@ -29,10 +29,15 @@ void ensure_render_display() {
 
 namespace {
 
-const std::set<std::string> kPictureKeys = {
-    "model",       "view",      "width",      "height",          "color_by",
-    "highlight",   "wireframe", "show_bones", "show_points",     "show_frames",
-    "show_floor",  "show_joint_axes",         "geometry_path"};
+// How rs.render and rs.animate draw (docs/glossary.md).
+const std::vector<std::string> kPictureKeys = {
+    "view",       "width",       "height",      "color_by",   "highlight",       "wireframe",
+    "show_bones", "show_points", "show_frames", "show_floor", "show_joint_axes", "geometry_path"};
+
+std::vector<std::string> with(std::vector<std::string> keys, const std::vector<std::string>& more) {
+  keys.insert(keys.end(), more.begin(), more.end());
+  return keys;
+}
 
 render::RenderOptions picture_options(lua_State* L, const LuaArgumentTable& args) {
   render::RenderOptions o;
@@ -58,9 +63,7 @@ void print_warnings(const render::RenderResult& result) {
 }
 
 int lua_render(lua_State* L) {
-  std::set<std::string> keys = kPictureKeys;
-  keys.insert("file");
-  const LuaArgumentTable args(L, "rs.render", keys);
+  const LuaArgumentTable args(L, "rs.render");
   const LuaModelView view = args.model();
   if (!args.has("file")) throw std::invalid_argument("rs.render: needs file = \"out/NAME.png\"");
   const std::string file = lua_writable_path(L, args.string("file", ""));
@@ -73,18 +76,18 @@ int lua_render(lua_State* L) {
 }
 
 int lua_animate(lua_State* L) {
-  std::set<std::string> keys = kPictureKeys;
-  keys.insert({"out", "coord", "from", "to", "frames", "format", "fps"});
-  const LuaArgumentTable args(L, "rs.animate", keys);
+  const LuaArgumentTable args(L, "rs.animate");
   const LuaModelView view = args.model();
   if (!args.has("out")) throw std::invalid_argument("rs.animate: needs out = a folder or a .ogv");
-  if (!args.has("coord")) throw std::invalid_argument("rs.animate: needs coord = NAME");
+  if (!args.has("coordinate")) {
+    throw std::invalid_argument("rs.animate: needs coordinate = NAME");
+  }
   if (!args.has("from") || !args.has("to")) {
     throw std::invalid_argument("rs.animate: needs from = and to = (degrees or metres)");
   }
   const std::string out = lua_writable_path(L, args.string("out", ""));
   render::AnimationOptions animation;
-  animation.coordinate = args.string("coord", "");
+  animation.coordinate = args.string("coordinate", "");
   const int c = view.model->find_coordinate(animation.coordinate);
   if (c < 0) throw std::invalid_argument("unknown coordinate '" + animation.coordinate + "'");
   const Coordinate& coordinate = view.model->coordinates[c];
@@ -111,6 +114,10 @@ int lua_animate(lua_State* L) {
 }  // namespace
 
 void add_render_lua_functions() {
+  add_lua_table_keys({"rs.render", with({"model", "file"}, kPictureKeys)});
+  add_lua_table_keys(
+      {"rs.animate", with({"model", "coordinate", "from", "to", "out", "frames", "format", "fps"},
+                          kPictureKeys)});
   add_lua_module_function("render", protect_lua_call<lua_render>);
   add_lua_module_function("animate", protect_lua_call<lua_animate>);
   add_plot_lua_functions();

@@ -6,7 +6,6 @@
 #include <lauxlib.h>
 #include <lua.h>
 
-#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -21,25 +20,13 @@ void add_render_lua_functions();
 // Starts one private X server for the rest of the run when DISPLAY is unset.
 void ensure_render_display();
 
-// The keys of an argument table, checked: a misspelt key is an error, not a
-// silently ignored option.
+// The argument table of `rs.NAME{...}`, read by key. Its keys are checked against
+// those the function declared (LuaTableKeys.h, add_lua_table_keys): a misspelt key is
+// an error, not a silently ignored option.
 class LuaArgumentTable {
  public:
-  LuaArgumentTable(lua_State* L, const char* function, std::set<std::string> known)
-      : L_(L), function_(function) {
-    luaL_checktype(L, 1, LUA_TTABLE);
-    lua_pushnil(L);
-    while (lua_next(L, 1) != 0) {
-      lua_pop(L, 1);
-      if (lua_type(L, -1) != LUA_TSTRING || !known.count(lua_tostring(L, -1))) {
-        const std::string key = luaL_tolstring(L, -1, nullptr);
-        lua_pop(L, 1);
-        std::string list;
-        for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-        throw std::invalid_argument(std::string(function) + ": unknown option '" + key +
-                                    "' (known: " + list + ")");
-      }
-    }
+  LuaArgumentTable(lua_State* L, const char* function) : L_(L), function_(function) {
+    check_lua_table_keys(L, 1, function);
   }
 
   bool has(const char* key) const {

@@ -17,11 +17,23 @@ struct NamedKind {
   const char* name;
   Kind kind;
 };
-// The motion-only quantities; "mt_length" is the engine's muscle_tendon_length.
+// The motion-only quantities (the engine's muscle_tendon_length is the first name).
 constexpr NamedKind kMotionKinds[] = {
-    {"mt_length_normalized", Kind::LengthNormalized},
-    {"mt_velocity", Kind::Velocity},
-    {"mt_velocity_normalized", Kind::VelocityNormalized},
+    {"muscle_tendon_length_normalized", Kind::LengthNormalized},
+    {"muscle_tendon_velocity", Kind::Velocity},
+    {"muscle_tendon_velocity_normalized", Kind::VelocityNormalized},
+};
+
+// The names before Lua API 0.5.0 (docs/glossary.md): one concept, one name.
+struct Renamed {
+  const char* old_name;
+  const char* new_name;
+};
+constexpr Renamed kRenamed[] = {
+    {"mt_length", "muscle_tendon_length"},
+    {"mt_length_normalized", "muscle_tendon_length_normalized"},
+    {"mt_velocity", "muscle_tendon_velocity"},
+    {"mt_velocity_normalized", "muscle_tendon_velocity_normalized"},
 };
 
 bool uses_moment_coordinate(const MotionQuantity& q) {
@@ -79,7 +91,6 @@ std::string csv_field(const std::string& text) {
 }  // namespace
 
 std::optional<MotionQuantity> parse_motion_quantity(const std::string& name) {
-  if (name == "mt_length") return MotionQuantity{Kind::Engine, Quantity::MuscleTendonLength};
   for (const NamedKind& k : kMotionKinds) {
     if (name == k.name) return MotionQuantity{k.kind, Quantity::MuscleTendonLength};
   }
@@ -91,7 +102,7 @@ std::optional<MotionQuantity> parse_motion_quantity(const std::string& name) {
 
 std::string to_string(const MotionQuantity& q) {
   if (q.kind == Kind::Engine) {
-    return q.engine == Quantity::MuscleTendonLength ? "mt_length" : reconsim::to_string(q.engine);
+    return reconsim::to_string(q.engine);
   }
   for (const NamedKind& k : kMotionKinds) {
     if (q.kind == k.kind) return k.name;
@@ -100,12 +111,27 @@ std::string to_string(const MotionQuantity& q) {
 }
 
 std::vector<std::string> motion_quantity_names() {
-  std::vector<std::string> names = {"mt_length"};
+  std::vector<std::string> names = {reconsim::to_string(Quantity::MuscleTendonLength)};
   for (const NamedKind& k : kMotionKinds) names.push_back(k.name);
   for (Quantity q : all_quantities()) {
     if (q != Quantity::MuscleTendonLength) names.push_back(reconsim::to_string(q));
   }
   return names;
+}
+
+std::string renamed_motion_quantity(const std::string& name) {
+  for (const Renamed& r : kRenamed) {
+    if (name == r.old_name) return r.new_name;
+  }
+  return "";
+}
+
+std::string unknown_motion_quantity_message(const std::string& name) {
+  const std::string renamed = renamed_motion_quantity(name);
+  if (!renamed.empty()) return "quantity '" + name + "' is now '" + renamed + "'";
+  std::string known;
+  for (const std::string& n : motion_quantity_names()) known += (known.empty() ? "" : ", ") + n;
+  return "unknown quantity '" + name + "' (known: " + known + ")";
 }
 
 std::string motion_quantity_unit(const MotionQuantity& q) {

@@ -32,12 +32,17 @@ struct MotionQuantity {
   }
 };
 
-// "mt_length" (also "muscle_tendon_length"), "mt_length_normalized", "mt_velocity",
-// "mt_velocity_normalized", and every other name of parse_quantity ("fiber_length",
-// "tendon_force", "moment_arm", ...). nullopt for an unknown name.
+// "muscle_tendon_length", "muscle_tendon_length_normalized", "muscle_tendon_velocity",
+// "muscle_tendon_velocity_normalized", and every other name of parse_quantity
+// ("fiber_length", "tendon_force", "moment_arm", ...). nullopt for an unknown name.
 std::optional<MotionQuantity> parse_motion_quantity(const std::string& name);
-std::string to_string(const MotionQuantity& q);  // the short names above, "mt_length" first
-std::vector<std::string> motion_quantity_names();
+std::string to_string(const MotionQuantity& q);    // the names above
+std::vector<std::string> motion_quantity_names();  // "muscle_tendon_length" first
+// The new name of a name that Lua API 0.5.0 renamed ("mt_length"), else "".
+std::string renamed_motion_quantity(const std::string& name);
+// "quantity 'mt_length' is now 'muscle_tendon_length'", or "unknown quantity 'x'
+// (known: ...)": the error for a name parse_motion_quantity does not know.
+std::string unknown_motion_quantity_message(const std::string& name);
 std::string motion_quantity_unit(const MotionQuantity& q);  // "m", "m/s", "1/s", "" (ratio)
 
 struct MotionSeriesSpec {

@@ -8,6 +8,7 @@
 #include "io/ModelWriter.h"
 #include "io/OsimWriter.h"
 #include "model/Sweep.h"
+#include "script/CoordinateDirection.h"
 #include "script/LuaBinding.h"
 #include "script/LuaExtensions.h"
 #include "script/ScriptRunner.h"
@@ -177,7 +178,7 @@ int model_moment(lua_State* L) {
 
 double number_field(lua_State* L, int table, const char* key) {
   if (lua_getfield(L, table, key) != LUA_TNUMBER) {
-    luaL_error(L, "sweep{...} needs a number '%s'", key);
+    luaL_error(L, "Model:sweep needs a number '%s'", key);
   }
   const double value = lua_tonumber(L, -1);
   lua_pop(L, 1);
@@ -186,8 +187,10 @@ double number_field(lua_State* L, int table, const char* key) {
 
 int model_sweep(lua_State* L) {
   ScriptModel& m = *check_model(L, 1);
-  luaL_checktype(L, 2, LUA_TTABLE);
-  if (lua_getfield(L, 2, "coord") != LUA_TSTRING) luaL_error(L, "sweep{...} needs coord = NAME");
+  check_lua_table_keys(L, 2, "Model:sweep");
+  if (lua_getfield(L, 2, "coordinate") != LUA_TSTRING) {
+    luaL_error(L, "Model:sweep needs coordinate = NAME");
+  }
   const int c = coordinate_index(m.model(), lua_tostring(L, -1));
   lua_pop(L, 1);
   const Coordinate& swept = m.model().coordinates[c];
@@ -196,13 +199,14 @@ int model_sweep(lua_State* L) {
   request.from = from_user(swept, number_field(L, 2, "from"));
   request.to = from_user(swept, number_field(L, 2, "to"));
   request.step = from_user(swept, number_field(L, 2, "step"));
+  require_increasing_range(m.model(), c, request.from, request.to, "Model:sweep");
   std::string quantity = "moment";
   if (lua_getfield(L, 2, "quantity") == LUA_TSTRING) quantity = lua_tostring(L, -1);
   lua_pop(L, 1);
   const auto q = parse_quantity(quantity);
   if (!q) throw std::runtime_error("unknown quantity '" + quantity + "'");
   request.quantity = *q;
-  if (lua_getfield(L, 2, "moment_coord") == LUA_TSTRING) {
+  if (lua_getfield(L, 2, "moment_coordinate") == LUA_TSTRING) {
     request.moment_coordinate = coordinate_index(m.model(), lua_tostring(L, -1));
   }
   lua_pop(L, 1);
@@ -212,7 +216,7 @@ int model_sweep(lua_State* L) {
   } else if (lua_getfield(L, 2, "muscles") == LUA_TTABLE) {
     s = select_muscles(L, m.model(), lua_gettop(L));
   } else {
-    luaL_error(L, "sweep{...} needs muscles = {...} or group = NAME");
+    luaL_error(L, "Model:sweep needs muscles = {...} or group = NAME");
   }
   request.muscles = s.muscles;
   request.direction = s.direction;
@@ -393,61 +397,75 @@ void new_type(lua_State* L, const char* name, const luaL_Reg* methods, int (*gc)
   lua_setfield(L, -2, "methods");
 }
 
+// A method checks its object before its arguments: `m.set("knee_angle", 1)`, with
+// '.' for ':', then says how to call it (LuaBinding.h) rather than that an argument
+// is missing.
+template <int (*Function)(lua_State*)>
+int model_method(lua_State* L) {
+  check_model(L, 1);
+  return Function(L);
+}
+template <int (*Function)(lua_State*)>
+int muscle_method(lua_State* L) {
+  check_muscle(L, 1);
+  return Function(L);
+}
+
 // What scripts see: the module, the Model methods and the Muscle methods.
 const luaL_Reg kModelMethods[] = {
-    {"set", protect<model_set>},
-    {"get", protect<model_get>},
-    {"muscle", protect<model_muscle>},
-    {"muscles", protect<model_muscles>},
-    {"groups", protect<model_groups>},
-    {"group", protect<model_group>},
-    {"coordinates", protect<model_coordinates>},
-    {"markers", protect<model_markers>},
-    {"marker", protect<model_marker>},
-    {"marker_position", protect<model_marker_position>},
-    {"moment", protect<model_moment>},
-    {"sweep", protect<model_sweep>},
-    {"save", protect<model_save>},
-    {"save_osim", protect<model_save_osim>},
-    {"lengthen_tendon", protect<model_lengthen_tendon>},
-    {"shorten_tendon", protect<model_shorten_tendon>},
-    {"lengthen_tendon_percent", protect<model_lengthen_tendon_percent>},
-    {"shorten_tendon_percent", protect<model_shorten_tendon_percent>},
-    {"change_fiber_length", protect<model_change_fiber_length>},
-    {"change_fiber_length_percent", protect<model_change_fiber_length_percent>},
-    {"tenotomy", protect<model_tenotomy>},
-    {"reverse_tenotomy", protect<model_reverse_tenotomy>},
-    {"add_point", protect<model_add_point>},
-    {"move_point", protect<model_move_point>},
-    {"delete_point", protect<model_delete_point>},
-    {"set_point_segment", protect<model_set_point_segment>},
-    {"set_point_range", protect<model_set_point_range>},
-    {"clear_point_range", protect<model_clear_point_range>},
-    {"transfer", protect<model_transfer>},
-    {"restore_muscle", protect<model_restore_muscle>},
-    {"move_function_point", protect<model_move_function_point>},
-    {"add_function_point", protect<model_add_function_point>},
-    {"delete_function_point", protect<model_delete_function_point>},
-    {"set_joint_constant", protect<model_set_joint_constant>},
-    {"set_joint_axis", protect<model_set_joint_axis>},
-    {"set_coordinate", protect<model_set_coordinate>},
-    {"remove_muscle", protect<model_remove_muscle>},
-    {"restore_joint", protect<model_restore_joint>},
-    {"osteotomy", protect<model_osteotomy>},
-    {"attach_point_to_bone", protect<model_attach_point_to_bone>},
-    {"undo", protect<model_undo>},
-    {"redo", protect<model_redo>},
-    {"procedure", protect<model_procedure>},
-    {"save_procedure", protect<model_save_procedure>},
+    {"set", protect<model_method<model_set>>},
+    {"get", protect<model_method<model_get>>},
+    {"muscle", protect<model_method<model_muscle>>},
+    {"muscles", protect<model_method<model_muscles>>},
+    {"groups", protect<model_method<model_groups>>},
+    {"group", protect<model_method<model_group>>},
+    {"coordinates", protect<model_method<model_coordinates>>},
+    {"markers", protect<model_method<model_markers>>},
+    {"marker", protect<model_method<model_marker>>},
+    {"marker_position", protect<model_method<model_marker_position>>},
+    {"moment", protect<model_method<model_moment>>},
+    {"sweep", protect<model_method<model_sweep>>},
+    {"save", protect<model_method<model_save>>},
+    {"save_osim", protect<model_method<model_save_osim>>},
+    {"lengthen_tendon", protect<model_method<model_lengthen_tendon>>},
+    {"shorten_tendon", protect<model_method<model_shorten_tendon>>},
+    {"lengthen_tendon_percent", protect<model_method<model_lengthen_tendon_percent>>},
+    {"shorten_tendon_percent", protect<model_method<model_shorten_tendon_percent>>},
+    {"change_fiber_length", protect<model_method<model_change_fiber_length>>},
+    {"change_fiber_length_percent", protect<model_method<model_change_fiber_length_percent>>},
+    {"tenotomy", protect<model_method<model_tenotomy>>},
+    {"reverse_tenotomy", protect<model_method<model_reverse_tenotomy>>},
+    {"add_point", protect<model_method<model_add_point>>},
+    {"move_point", protect<model_method<model_move_point>>},
+    {"delete_point", protect<model_method<model_delete_point>>},
+    {"set_point_segment", protect<model_method<model_set_point_segment>>},
+    {"set_point_range", protect<model_method<model_set_point_range>>},
+    {"clear_point_range", protect<model_method<model_clear_point_range>>},
+    {"transfer", protect<model_method<model_transfer>>},
+    {"restore_muscle", protect<model_method<model_restore_muscle>>},
+    {"move_function_point", protect<model_method<model_move_function_point>>},
+    {"add_function_point", protect<model_method<model_add_function_point>>},
+    {"delete_function_point", protect<model_method<model_delete_function_point>>},
+    {"set_joint_constant", protect<model_method<model_set_joint_constant>>},
+    {"set_joint_axis", protect<model_method<model_set_joint_axis>>},
+    {"set_coordinate", protect<model_method<model_set_coordinate>>},
+    {"remove_muscle", protect<model_method<model_remove_muscle>>},
+    {"restore_joint", protect<model_method<model_restore_joint>>},
+    {"osteotomy", protect<model_method<model_osteotomy>>},
+    {"attach_point_to_bone", protect<model_method<model_attach_point_to_bone>>},
+    {"undo", protect<model_method<model_undo>>},
+    {"redo", protect<model_method<model_redo>>},
+    {"procedure", protect<model_method<model_procedure>>},
+    {"save_procedure", protect<model_method<model_save_procedure>>},
     {nullptr, nullptr}};
 
-const luaL_Reg kMuscleMethods[] = {{"length", protect<muscle_length>},
-                                   {"fiber_length", protect<muscle_fiber_length>},
-                                   {"force", protect<muscle_force>},
-                                   {"active_force", protect<muscle_active_force>},
-                                   {"passive_force", protect<muscle_passive_force>},
-                                   {"moment_arm", protect<muscle_moment_arm>},
-                                   {"moment", protect<muscle_moment>},
+const luaL_Reg kMuscleMethods[] = {{"length", protect<muscle_method<muscle_length>>},
+                                   {"fiber_length", protect<muscle_method<muscle_fiber_length>>},
+                                   {"force", protect<muscle_method<muscle_force>>},
+                                   {"active_force", protect<muscle_method<muscle_active_force>>},
+                                   {"passive_force", protect<muscle_method<muscle_passive_force>>},
+                                   {"moment_arm", protect<muscle_method<muscle_moment_arm>>},
+                                   {"moment", protect<muscle_method<muscle_moment>>},
                                    {nullptr, nullptr}};
 
 const luaL_Reg kModuleFunctions[] = {{"load_default", protect<load_default>},

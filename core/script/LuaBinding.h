@@ -15,6 +15,7 @@
 #include "model/Kinematics.h"
 #include "model/Units.h"
 #include "script/LuaExtensions.h"
+#include "script/LuaTableKeys.h"
 #include "surgery/SurgerySession.h"
 
 namespace reconsim::lua {
@@ -87,7 +88,39 @@ int protect(lua_State* L) {
   return protect_lua_call<Function>(L);
 }
 
+// `m.lengthen_tendon("X", 1)` passes "X" where the method expects its object: say
+// how to call a method instead of Lua's "number expected, got no value".
+// The method is found by value in the type's methods, so the name is right however
+// it was called (through pcall too, where Lua knows no name).
+[[noreturn]] inline void method_called_without_object(lua_State* L, const char* type,
+                                                      const char* metatable) {
+  const char* object = std::string(metatable) == kModelType ? "m" : "muscle";
+  std::string name = "method";
+  lua_Debug ar;
+  if (lua_getstack(L, 0, &ar) && lua_getinfo(L, "nf", &ar)) {
+    if (ar.name) name = ar.name;
+    const int function = lua_gettop(L);
+    luaL_getmetatable(L, metatable);
+    if (lua_istable(L, -1) && lua_getfield(L, -1, "methods") == LUA_TTABLE) {
+      lua_pushnil(L);
+      while (lua_next(L, -2) != 0) {
+        if (lua_rawequal(L, -1, function) && lua_type(L, -2) == LUA_TSTRING) {
+          name = lua_tostring(L, -2);
+        }
+        lua_pop(L, 1);
+      }
+    }
+    lua_settop(L, function - 1);
+  }
+  throw std::invalid_argument(std::string(type) + ":" + name + " is a method: call it as " +
+                              object + ":" + name + "(...), with ':', not " + object + "." + name +
+                              "(...)");
+}
+
 inline ModelHandle& check_model(lua_State* L, int index) {
+  // Methods get their model as the first argument; anything else there means `.`.
+  if (index == 1 && !luaL_testudata(L, 1, kModelType))
+    method_called_without_object(L, "Model", kModelType);
   return *static_cast<ModelHandle*>(luaL_checkudata(L, index, kModelType));
 }
 
@@ -98,6 +131,9 @@ inline int muscle_index(const MuscleHandle& h) {
 }
 
 inline MuscleHandle& check_muscle(lua_State* L, int index) {
+  if (index == 1 && !luaL_testudata(L, 1, kMuscleType)) {
+    method_called_without_object(L, "Muscle", kMuscleType);
+  }
   return *static_cast<MuscleHandle*>(luaL_checkudata(L, index, kMuscleType));
 }
 

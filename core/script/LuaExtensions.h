@@ -5,7 +5,9 @@
 // `rs.render{...}`. So the program that links both registers the functions here
 // before it runs scripts, and every ScriptRunner state then has them. The
 // helpers below give such a function what the built-in ones use: the model and
-// pose behind a Model argument, and the sandbox's rules for files.
+// pose behind a Model argument, and the sandbox's rules for files. A function that
+// takes a table of options declares its keys (add_lua_table_keys, LuaTableKeys.h)
+// and checks them with check_lua_table_keys, as the built-in ones do.
 #pragma once
 
 #include <lauxlib.h>
@@ -13,6 +15,8 @@
 #include <exception>
 #include <string>
 #include <vector>
+
+#include "script/LuaTableKeys.h"
 
 namespace reconsim {
 

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <initializer_list>
 #include <sstream>
 
 #include "io/ModelWriter.h"
@@ -81,7 +80,7 @@ static std::string string_field(lua_State* L, int table, const char* key, const 
 }
 
 int model_add_point(lua_State* L) {
-  luaL_checktype(L, 4, LUA_TTABLE);
+  check_lua_table_keys(L, 4, "Model:add_point");
   AddPathPoint op{
       luaL_checkstring(L, 2), index_argument(L, 3), string_field(L, 4, "segment", "add_point"), {}};
   lua_getfield(L, 4, "point");
@@ -116,7 +115,7 @@ int model_clear_point_range(lua_State* L) {
 // m:transfer("TIBPOST", {segment = "calcn", point = {x, y, z}}) moves the insertion;
 // {segment =, points = {3, 4}, positions = {{...}, {...}}} moves the listed points.
 int model_transfer(lua_State* L) {
-  luaL_checktype(L, 3, LUA_TTABLE);
+  check_lua_table_keys(L, 3, "Model:transfer");
   TendonTransfer op{luaL_checkstring(L, 2), string_field(L, 3, "segment", "transfer"), {}, {}};
   if (lua_getfield(L, 3, "point") == LUA_TTABLE) {
     op.positions.push_back(vector3(L, -1, "point"));
@@ -197,27 +196,6 @@ int model_restore_joint(lua_State* L) {
   return apply_and_return(L, RestoreJoint{luaL_checkstring(L, 2)});
 }
 
-// Every key of the table at `table` must be one of `allowed` (a misspelt key would
-// otherwise be silently ignored and the cut made with a default).
-static void check_keys(lua_State* L, int table, std::initializer_list<const char*> allowed,
-                       const char* what) {
-  table = lua_absindex(L, table);
-  lua_pushnil(L);
-  while (lua_next(L, table)) {
-    lua_pop(L, 1);
-    bool known = false;
-    if (lua_type(L, -1) == LUA_TSTRING) {
-      for (const char* key : allowed) known = known || std::string(lua_tostring(L, -1)) == key;
-    }
-    if (!known) {
-      std::string list;
-      for (const char* key : allowed) list += std::string(list.empty() ? "" : ", ") + key;
-      luaL_error(L, "%s: unknown key '%s' (it takes %s)", what, luaL_tolstring(L, -1, nullptr),
-                 list.c_str());
-    }
-  }
-}
-
 // The vector field `key` of the table at `table`, or `fallback` when it is absent.
 static Eigen::Vector3d vector_field(lua_State* L, int table, const char* key,
                                     const Eigen::Vector3d& fallback, bool required,
@@ -250,11 +228,7 @@ bool boolean_field(lua_State* L, int table, const char* key, bool fallback, cons
 //   translate =, rotate = {axis =, angle = DEGREES, pivot =}, name =, joint =,
 //   bones = true, keep_fiber_lengths = false}
 int model_osteotomy(lua_State* L) {
-  luaL_checktype(L, 2, LUA_TTABLE);
-  check_keys(L, 2,
-             {"segment", "point", "normal", "moving", "translate", "rotate", "name", "joint",
-              "bones", "keep_fiber_lengths"},
-             "osteotomy");
+  check_lua_table_keys(L, 2, "Model:osteotomy");
   Osteotomy op;
   op.segment = string_field(L, 2, "segment", "osteotomy");
   op.point = vector_field(L, 2, "point", op.point, true, "osteotomy");
@@ -275,7 +249,7 @@ int model_osteotomy(lua_State* L) {
   const int rotate = lua_getfield(L, 2, "rotate");
   if (rotate == LUA_TTABLE) {
     const int table = lua_gettop(L);
-    check_keys(L, table, {"axis", "angle", "pivot"}, "osteotomy rotate");
+    check_lua_table_keys(L, table, "Model:osteotomy rotate");
     op.axis = vector_field(L, table, "axis", op.axis, true, "osteotomy rotate");
     op.pivot = vector_field(L, table, "pivot", op.pivot, false, "osteotomy rotate");
     if (lua_getfield(L, table, "angle") != LUA_TNUMBER) {

@@ -1,13 +1,13 @@
 -- Run by ctest through `reconsim run`: the API as a script uses it.
 local rs = require("reconsim")
-assert(rs.api_version == "0.4.0")
+assert(rs.api_version == "0.5.0")
 
 local m = rs.load_default()
 assert(#m:muscles() == 44)
 
 -- Knee extension with the hip extended peaks near 30 degrees of flexion
 -- (section 4.5.2 of the dissertation).
-local t = m:sweep{coord = "knee_angle", from = -90, to = 0, step = 1, group = "knee_ext"}
+local t = m:sweep{coordinate = "knee_angle", from = -90, to = 0, step = 1, group = "knee_ext"}
 local best, at = -math.huge, nil
 for i = 1, #t.x do
   if t.y[i] > best then best, at = t.y[i], t.x[i] end

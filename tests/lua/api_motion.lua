@@ -47,10 +47,10 @@ write(small, table.concat(lines, "\n") .. "\n")
 
 -- Through the built-in mapping (the model has none of the motion's names).
 local m = rs.load_default()
-local r = rs.motion{model = m, file = small, quantity = "mt_length", muscles = {"VASLAT", "SOL"},
+local r = rs.motion{model = m, file = small, quantity = "muscle_tendon_length", muscles = {"VASLAT", "SOL"},
                     csv = out .. "/small.csv", sto = out .. "/small.sto"}
 assert(#r.time == 5 and r.time[3] == 0.02, "time")
-assert(r.quantity == "mt_length" and r.unit == "m", r.quantity .. " " .. r.unit)
+assert(r.quantity == "muscle_tendon_length" and r.unit == "m", r.quantity .. " " .. r.unit)
 assert(#r.muscles == 2 and r.muscles[1] == "VASLAT" and r.muscles[2] == "SOL")
 assert(#r.curves.VASLAT == 5 and #r.curves.SOL == 5)
 assert(r.clamped.knee_angle == 1, "the knee is clamped in one frame")
@@ -72,7 +72,7 @@ assert(r.curves.VASLAT[3] > r.curves.VASLAT[1] + 0.01, "the vasti lengthen with 
 
 -- Moment arms along the motion, about a named coordinate; `check` is at the last frame.
 local arms = rs.motion{model = m, file = small, quantity = "moment_arm",
-                       moment_coord = "knee_angle", muscles = {"VASLAT", "BIFEMSH"}}
+                       moment_coordinate = "knee_angle", muscles = {"VASLAT", "BIFEMSH"}}
 near(arms.curves.VASLAT[5], check:muscle("VASLAT"):moment_arm("knee_angle"), "VASLAT arm")
 near(arms.curves.BIFEMSH[5], check:muscle("BIFEMSH"):moment_arm("knee_angle"), "BIFEMSH arm")
 assert(arms.curves.VASLAT[3] * arms.curves.BIFEMSH[3] < 0, "an extensor and a flexor")
@@ -122,7 +122,7 @@ write(out .. "/short.mot", "s\nendheader\ntime\ta\tb\n0\t1\t2\n1\t3\n")
 fails("short.mot:5", rs.motion, {model = m, file = out .. "/short.mot"})
 fails("NOPE", rs.motion, {model = m, file = small, muscles = {"NOPE"}})
 fails("unknown quantity 'lenght'", rs.motion, {model = m, file = small, quantity = "lenght"})
-fails("unknown option 'muscle'", rs.motion, {model = m, file = small, muscle = "SOL"})
+fails("unknown key 'muscle'", rs.motion, {model = m, file = small, muscle = "SOL"})
 fails("needs file", rs.motion, {model = m})
 fails("not allowed", rs.motion, {model = m, file = small, csv = "/tmp/reconsim_motion.csv"})
 fails("not allowed", rs.motion, {model = m, file = "/etc/passwd"})
@@ -131,7 +131,7 @@ fails("not allowed", rs.motion, {model = m, file = "/etc/passwd"})
 write(out .. "/still.mot", "still\nnRows=2\nnColumns=2\nendheader\ntime\tknee_angle\n" ..
                            "0\t0\n1\t0\n")
 local still = rs.motion{model = rs.load_default(), file = out .. "/still.mot",
-                        quantity = "mt_length_normalized"}
+                        quantity = "muscle_tendon_length_normalized"}
 assert(#still.muscles == #m:muscles(), "every muscle")
 for _, name in ipairs(still.muscles) do
   near(still.curves[name][1], 1, name .. " normalized at the anatomical position")

@@ -43,14 +43,14 @@ for _, mode in ipairs({"group", "activation", "fiber_length"}) do
 end
 
 -- A sweep of the knee as numbered frames.
-local frames = rs.animate{model = m, coord = "knee_angle", from = 0, to = -90, frames = 3,
+local frames = rs.animate{model = m, coordinate = "knee_angle", from = 0, to = -90, frames = 3,
                           out = out .. "/knee", width = 64, height = 48}
 assert(#frames == 3, "frames: " .. #frames)
 assert(read(frames[1]) ~= read(frames[3]), "the knee did not move")
 
 -- Bad arguments.
 local file = out .. "/bad.png"
-fails("unknown option 'colour'", rs.render, {model = m, file = file, colour = "force"})
+fails("unknown key 'colour'", rs.render, {model = m, file = file, colour = "force"})
 fails("needs model", rs.render, {file = file})
 fails("needs file", rs.render, {model = m})
 fails("reconsim.Model expected", rs.render, {model = 3, file = file})
@@ -58,7 +58,7 @@ fails("is not allowed", rs.render, {model = m, file = "/etc/reconsim.png"})
 fails("view", rs.render, {model = m, file = file, view = "sideways"})
 fails("width must be an integer", rs.render, {model = m, file = file, width = "wide"})
 fails("NOPE", rs.render, {model = m, file = file, highlight = {"NOPE"}})
-fails("unknown coordinate 'elbow'", rs.animate, {model = m, coord = "elbow", from = 0, to = 1,
+fails("unknown coordinate 'elbow'", rs.animate, {model = m, coordinate = "elbow", from = 0, to = 1,
                                                   out = out .. "/elbow"})
-fails("needs from", rs.animate, {model = m, coord = "knee_angle", out = out .. "/k"})
+fails("needs from", rs.animate, {model = m, coordinate = "knee_angle", out = out .. "/k"})
 assert(not io.open(file, "rb"), "a failed render left a file")

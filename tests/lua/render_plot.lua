@@ -24,7 +24,7 @@ end
 
 local m = rs.load_default()
 m:set{knee_angle = 0}
-local spec = {model = m, coord = "ankle_angle", from = -30, to = 20, points = 51,
+local spec = {model = m, coordinate = "ankle_angle", from = -30, to = 20, points = 51,
               quantity = "tendon_force", muscles = {"SOL"}, groups = "ankle_pf"}
 
 -- The curves: degrees on x, the engine's values on y.
@@ -67,35 +67,35 @@ local first = csv:match("\n([^\n]*)")
 assert(first:match("^%-30,") and tonumber(first:match(",([^,]*)")) == post.curves[1].y[1], first)
 
 -- Several snapshots by name; the moment of a group about another coordinate.
-rs.plot{model = m, coord = "knee_angle", from = -90, to = 0, groups = "knee_bend", members = true,
-        quantity = "moment_arm", moment_coord = "hip_flexion", file = out .. "/arms.csv",
-        snapshots = {a = rs.plot_data{model = m, coord = "knee_angle", muscles = "RF"}}}
+rs.plot{model = m, coordinate = "knee_angle", from = -90, to = 0, groups = "knee_bend", members = true,
+        quantity = "moment_arm", moment_coordinate = "hip_flexion", file = out .. "/arms.csv",
+        snapshots = {a = rs.plot_data{model = m, coordinate = "knee_angle", muscles = "RF"}}}
 assert(read(out .. "/arms.csv"):match("^[^\n]*"):find("RF (a)", 1, true), "snapshot a")
 
 -- Bad arguments.
 local file = out .. "/bad.png"
-fails("unknown option 'colour'", rs.plot, {model = m, coord = "knee_angle", muscles = "RF",
+fails("unknown key 'colour'", rs.plot, {model = m, coordinate = "knee_angle", muscles = "RF",
                                            file = file, colour = "red"})
-fails("needs model", rs.plot_data, {coord = "knee_angle", muscles = "RF"})
-fails("needs coord", rs.plot_data, {model = m, muscles = "RF"})
-fails("unknown coordinate 'elbow'", rs.plot_data, {model = m, coord = "elbow", muscles = "RF"})
-fails("unknown quantity 'power'", rs.plot_data, {model = m, coord = "knee_angle", muscles = "RF",
+fails("needs model", rs.plot_data, {coordinate = "knee_angle", muscles = "RF"})
+fails("needs coordinate", rs.plot_data, {model = m, muscles = "RF"})
+fails("unknown coordinate 'elbow'", rs.plot_data, {model = m, coordinate = "elbow", muscles = "RF"})
+fails("unknown quantity 'power'", rs.plot_data, {model = m, coordinate = "knee_angle", muscles = "RF",
                                                  quantity = "power"})
-fails("unknown muscle 'NOPE'", rs.plot_data, {model = m, coord = "knee_angle", muscles = "NOPE"})
-fails("needs muscles", rs.plot_data, {model = m, coord = "knee_angle"})
-fails("backwards", rs.plot_data, {model = m, coord = "knee_angle", from = 0, to = -90,
+fails("unknown muscle 'NOPE'", rs.plot_data, {model = m, coordinate = "knee_angle", muscles = "NOPE"})
+fails("needs muscles", rs.plot_data, {model = m, coordinate = "knee_angle"})
+fails("backwards", rs.plot_data, {model = m, coordinate = "knee_angle", from = 0, to = -90,
                                   muscles = "RF"})
-fails("points", rs.plot_data, {model = m, coord = "knee_angle", muscles = "RF", points = 1})
-fails("needs file", rs.plot, {model = m, coord = "knee_angle", muscles = "RF"})
-fails(".png, .svg, .pdf or .csv", rs.plot, {model = m, coord = "knee_angle", muscles = "RF",
+fails("points", rs.plot_data, {model = m, coordinate = "knee_angle", muscles = "RF", points = 1})
+fails("needs file", rs.plot, {model = m, coordinate = "knee_angle", muscles = "RF"})
+fails(".png, .svg, .pdf or .csv", rs.plot, {model = m, coordinate = "knee_angle", muscles = "RF",
                                             file = out .. "/bad.jpg"})
-fails("is not allowed", rs.plot, {model = m, coord = "knee_angle", muscles = "RF",
+fails("is not allowed", rs.plot, {model = m, coordinate = "knee_angle", muscles = "RF",
                                   file = "/etc/reconsim.png"})
-fails("compare must be a table", rs.plot, {model = m, coord = "knee_angle", muscles = "RF",
+fails("compare must be a table", rs.plot, {model = m, coordinate = "knee_angle", muscles = "RF",
                                            file = file, compare = 3})
-fails("y values", rs.plot, {model = m, coord = "knee_angle", muscles = "RF", file = file,
+fails("y values", rs.plot, {model = m, coordinate = "knee_angle", muscles = "RF", file = file,
                             compare = {curves = {{label = "x", x = {1, 2}, y = {1}}}}})
-fails("compare_label without compare", rs.plot, {model = m, coord = "knee_angle", muscles = "RF",
+fails("compare_label without compare", rs.plot, {model = m, coordinate = "knee_angle", muscles = "RF",
                                                  file = file, compare_label = "pre"})
 local f = io.open(file, "rb")
 assert(f == nil, "a failed rs.plot left a file")

@@ -84,19 +84,26 @@ std::vector<bool> active_points(const Model& model, int muscle, const State& sta
 
 TEST(MotionSeries, QuantityNamesReadBack) {
   const std::vector<std::string> names = motion_quantity_names();
-  EXPECT_EQ(names.front(), "mt_length");
-  EXPECT_NE(std::find(names.begin(), names.end(), "mt_velocity"), names.end());
+  EXPECT_EQ(names.front(), "muscle_tendon_length");
+  EXPECT_NE(std::find(names.begin(), names.end(), "muscle_tendon_velocity"), names.end());
   EXPECT_NE(std::find(names.begin(), names.end(), "tendon_force"), names.end());
   for (const std::string& name : names) {
     const std::optional<MotionQuantity> q = parse_motion_quantity(name);
     ASSERT_TRUE(q) << name;
     EXPECT_EQ(to_string(*q), name);
   }
-  EXPECT_EQ(*parse_motion_quantity("muscle_tendon_length"), *parse_motion_quantity("mt_length"));
+  // The names before Lua API 0.5.0 are refused, with the new name in the message.
+  EXPECT_FALSE(parse_motion_quantity("mt_length"));
+  EXPECT_EQ(renamed_motion_quantity("mt_length"), "muscle_tendon_length");
+  EXPECT_EQ(unknown_motion_quantity_message("mt_velocity"),
+            "quantity 'mt_velocity' is now 'muscle_tendon_velocity'");
+  EXPECT_EQ(renamed_motion_quantity("tendon_force"), "");
   EXPECT_FALSE(parse_motion_quantity("mt_lenght"));
-  EXPECT_EQ(motion_quantity_unit(*parse_motion_quantity("mt_velocity")), "m/s");
-  EXPECT_EQ(motion_quantity_unit(*parse_motion_quantity("mt_length_normalized")), "");
-  EXPECT_EQ(motion_quantity_unit(*parse_motion_quantity("mt_length")), "m");
+  EXPECT_NE(unknown_motion_quantity_message("mt_lenght").find("known: muscle_tendon_length, "),
+            std::string::npos);
+  EXPECT_EQ(motion_quantity_unit(*parse_motion_quantity("muscle_tendon_velocity")), "m/s");
+  EXPECT_EQ(motion_quantity_unit(*parse_motion_quantity("muscle_tendon_length_normalized")), "");
+  EXPECT_EQ(motion_quantity_unit(*parse_motion_quantity("muscle_tendon_length")), "m");
 }
 
 TEST(MotionSeries, EachFrameIsTheEnginesValueAtTheMappedPose) {
@@ -107,7 +114,7 @@ TEST(MotionSeries, EachFrameIsTheEnginesValueAtTheMappedPose) {
   MotionSeriesSpec arm = spec_of("moment_arm");
   arm.moment_coordinate = "knee_angle";
   const MotionSeries lengths =
-      compute_motion_series(model, State(model), motion, mapping, spec_of("mt_length"));
+      compute_motion_series(model, State(model), motion, mapping, spec_of("muscle_tendon_length"));
   const MotionSeries arms = compute_motion_series(model, State(model), motion, mapping, arm);
   const MotionSeries forces = compute_motion_series(model, State(model), motion, mapping,
                                                     spec_of("tendon_force", {"SOL", "VASINT"}));
@@ -142,11 +149,11 @@ TEST(MotionSeries, AnalyticVelocityMatchesFiniteDifferencesOfTheLength) {
     const ResolvedMapping mapping = resolve_mapping(CoordinateMapping{}, model, motion);
     const State pose(model);
     const MotionSeries length =
-        compute_motion_series(model, pose, motion, mapping, spec_of("mt_length"));
+        compute_motion_series(model, pose, motion, mapping, spec_of("muscle_tendon_length"));
     const MotionSeries velocity =
-        compute_motion_series(model, pose, motion, mapping, spec_of("mt_velocity"));
+        compute_motion_series(model, pose, motion, mapping, spec_of("muscle_tendon_velocity"));
     const MotionSeries normalized =
-        compute_motion_series(model, pose, motion, mapping, spec_of("mt_velocity_normalized"));
+        compute_motion_series(model, pose, motion, mapping, spec_of("muscle_tendon_velocity_normalized"));
     State anatomical(model);
     evaluate_pose(model, anatomical);
 
@@ -204,9 +211,9 @@ TEST(MotionSeries, NormalizedLengthIsOneAtTheAnatomicalPosition) {
   for (double& v : motion.rows[2]) v = 0.0;  // frame 2: every coordinate at 0
   const ResolvedMapping mapping = resolve_mapping(CoordinateMapping{}, model, motion);
   const MotionSeries normalized =
-      compute_motion_series(model, State(model), motion, mapping, spec_of("mt_length_normalized"));
+      compute_motion_series(model, State(model), motion, mapping, spec_of("muscle_tendon_length_normalized"));
   const MotionSeries length =
-      compute_motion_series(model, State(model), motion, mapping, spec_of("mt_length"));
+      compute_motion_series(model, State(model), motion, mapping, spec_of("muscle_tendon_length"));
   State anatomical(model);
   evaluate_pose(model, anatomical);
   for (std::size_t m = 0; m < model.muscles.size(); ++m) {
@@ -239,7 +246,7 @@ TEST(MotionSeries, BadRequestsAreRefusedWithAMessage) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message(spec_of("mt_length", {"SOL", "NOSUCH"})).find("no muscle named 'NOSUCH'"),
+  EXPECT_NE(message(spec_of("muscle_tendon_length", {"SOL", "NOSUCH"})).find("no muscle named 'NOSUCH'"),
             std::string::npos);
   EXPECT_NE(message(spec_of("moment_arm")).find("needs the coordinate"), std::string::npos);
   MotionSeriesSpec arm = spec_of("moment");
@@ -248,8 +255,8 @@ TEST(MotionSeries, BadRequestsAreRefusedWithAMessage) {
   Motion empty = motion;
   empty.time.clear();
   empty.rows.clear();
-  EXPECT_NE(message(spec_of("mt_length"), &empty).find("no frames"), std::string::npos);
-  EXPECT_THROW(compute_motion_series(model, State(), motion, mapping, spec_of("mt_length")),
+  EXPECT_NE(message(spec_of("muscle_tendon_length"), &empty).find("no frames"), std::string::npos);
+  EXPECT_THROW(compute_motion_series(model, State(), motion, mapping, spec_of("muscle_tendon_length")),
                std::invalid_argument);
 }
 
@@ -258,7 +265,7 @@ TEST(MotionSeries, CsvAndStorageReadBackExactly) {
   const Motion motion = smooth_motion(9, 0.2);
   const ResolvedMapping mapping = resolve_mapping(CoordinateMapping{}, model, motion);
   const MotionSeries series = compute_motion_series(model, State(model), motion, mapping,
-                                                    spec_of("mt_velocity", {"SOL", "MEDGAS"}));
+                                                    spec_of("muscle_tendon_velocity", {"SOL", "MEDGAS"}));
   std::istringstream csv(motion_series_csv(series));
   std::string line;
   std::getline(csv, line);
@@ -295,11 +302,11 @@ TEST(MotionSeries, TheWalkThroughTheShippedModelsRightLeg) {
   const ResolvedMapping mapping = resolve_mapping(opensim_gait_to_lower_limb_1990(), model, walk);
   const State pose(model);
   const MotionSeries lengths =
-      compute_motion_series(model, pose, walk, mapping, spec_of("mt_length"));
+      compute_motion_series(model, pose, walk, mapping, spec_of("muscle_tendon_length"));
   const MotionSeries velocities =
-      compute_motion_series(model, pose, walk, mapping, spec_of("mt_velocity"));
+      compute_motion_series(model, pose, walk, mapping, spec_of("muscle_tendon_velocity"));
   const MotionSeries normalized =
-      compute_motion_series(model, pose, walk, mapping, spec_of("mt_length_normalized"));
+      compute_motion_series(model, pose, walk, mapping, spec_of("muscle_tendon_length_normalized"));
   ASSERT_EQ(lengths.values.size(), 44u);
   for (std::size_t m = 0; m < lengths.values.size(); ++m) {
     ASSERT_EQ(lengths.values[m].size(), 211u);

@@ -105,13 +105,13 @@ TEST_F(LuaApi, SettingAParameterChangesTheForce) {
 TEST_F(LuaApi, SweepsAndResultFilesAreDeterministic) {
   const std::string code =
       "local m = reconsim.load_default()\n"
-      "local t = m:sweep{coord = 'ankle_angle', from = -40, to = 30, step = 10,\n"
+      "local t = m:sweep{coordinate = 'ankle_angle', from = -40, to = 30, step = 10,\n"
       "                  quantity = 'moment', muscles = {'SOL', 'MEDGAS'}}\n"
       "assert(#t.x == 8 and t.x[2] == -30 and t.x[8] == 30)\n"
       "for i = 1, #t.x do\n"
       "  assert(math.abs(t.y[i] - t.curves.SOL[i] - t.curves.MEDGAS[i]) < 1e-9)\n"
       "end\n"
-      "local g = m:sweep{coord = 'knee_angle', from = -90, to = 0, step = 45, group = 'knee_ext'}\n"
+      "local g = m:sweep{coordinate = 'knee_angle', from = -90, to = 0, step = 45, group = 'knee_ext'}\n"
       "assert(#g.x == 3 and g.y[2] > 0)\n"
       "reconsim.write_csv('" + options_.output_dir + "/t.csv', t)\n"
       "reconsim.write_json('" + options_.output_dir + "/t.json', {sweep = t, note = 'pf'})\n"
@@ -144,13 +144,17 @@ TEST_F(LuaApi, BadArgumentsGiveClearErrors) {
   expect_error(m + "local x = m:muscle('SOL').colour", "no field or method 'colour'");
   expect_error(m + "m:moment('ankle_angle', 'nogroup')", "unknown muscle group 'nogroup'");
   expect_error(m + "m:moment('ankle_angle', {'SOL', 3})", "muscles[2] must be a name");
-  expect_error(m + "m:sweep{coord = 'ankle_angle', from = 0, to = -10, step = 1, muscles = {'SOL'}}",
+  expect_error(m + "m:sweep{coordinate = 'ankle_angle', from = 0, to = -10, step = 1, muscles = {'SOL'}}",
                "backwards");
-  expect_error(m + "m:sweep{coord = 'ankle_angle', from = 0, to = 10, muscles = {'SOL'}}",
+  expect_error(m + "m:sweep{coordinate = 'ankle_angle', from = 0, to = 10, muscles = {'SOL'}}",
                "needs a number 'step'");
-  expect_error(m + "m:sweep{coord = 'ankle_angle', from = 0, to = 10, step = 1, muscles = {'SOL'}, quantity = 'speed'}",
+  expect_error(m + "m:sweep{coordinate = 'ankle_angle', from = 0, to = 10, step = 1, muscles = {'SOL'}, quantity = 'speed'}",
                "unknown quantity 'speed'");
-  expect_error(m + "m.set(42, 'knee_angle', 1)", "reconsim.Model expected");
+  expect_error(m + "m.set(42, 'knee_angle', 1)", "call it as m:set(...), with ':'");
+  expect_error(m + "m.lengthen_tendon('SOL', 0.01)",
+               "Model:lengthen_tendon is a method: call it as m:lengthen_tendon(...)");
+  expect_error(m + "m:sweep{corod = 'knee_angle', from = -90, to = 0, step = 1, muscles = {'RF'}}",
+               "unknown key 'corod' (did you mean 'coordinate'?)");
   expect_error(m + "assert(getmetatable(m) == 'locked') setmetatable(m, {})", "table expected");
   expect_error("reconsim.load('/etc/passwd')", "reading /etc/passwd is not allowed");
   expect_error("reconsim.write_csv('" + options_.output_dir + "/x.csv', {})", "needs a table with x");
