@@ -73,7 +73,7 @@ void BM_ReadLargeMuscleFile(benchmark::State& state) {
 }
 BENCHMARK(BM_ReadLargeMuscleFile)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-// What `reconsim motion MODEL walk.mot --quantity mt_length` and a moment-arm plot along the
+// What `reconsim motion MODEL walk.mot --quantity muscle_tendon_length` and a moment-arm plot along the
 // walk cost: per frame the mapped coordinates are set, the kinematics and partial velocities
 // updated, and each muscle's length and moment arms about every coordinate found in one pass
 // along its path. Reading the motion is outside the loop (BM_ReadDefaultModel-like reads are

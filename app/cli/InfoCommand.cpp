@@ -2,6 +2,7 @@
 
 #include "cli/Commands.h"
 #include "cli/ModelJson.h"
+#include "cli/RenamedOptions.h"
 #include "cli/ResourcePaths.h"
 #include "io/ModelReader.h"
 #include "io/ParseError.h"
@@ -26,7 +27,9 @@ void add_info_command(CLI::App& app, int& status) {
   command->add_option("MODEL", *model,
                       "a .jnt file (its .msl beside it) or a model folder; "
                       "default: the shipped 1990 lower-limb model");
-  command->add_option("--muscles", *muscles, "the muscle file, if not beside the joint file");
+  command->add_option("--muscle-file", *muscles, "the muscle file, if not beside the joint file");
+  // --muscles names muscles in sweep and motion; here it was the muscle file.
+  add_removed_option(command, "--muscles", "info's muscle file is now --muscle-file");
   command->add_flag("--json", *json, "print JSON instead of text");
   command->callback([=, &status] {
     try {

@@ -9,6 +9,7 @@
 #include "cli/Commands.h"
 #include "cli/ModelArguments.h"
 #include "cli/MotionArguments.h"
+#include "cli/RenamedOptions.h"
 #include "cli/ResourcePaths.h"
 #include "io/ModelReader.h"
 #include "io/ModelWriter.h"  // write_file_atomically
@@ -33,23 +34,6 @@ bool is_motion_file(const std::string& path) {
   return ext == ".mot" || ext == ".sto";
 }
 
-#ifdef RECONSIM_HAVE_RENDER
-void parse_size(const std::string& size, int& width, int& height) {
-  const auto x = size.find('x');
-  std::size_t used_w = 0, used_h = 0;
-  try {
-    if (x == std::string::npos) throw std::invalid_argument("no x");
-    width = std::stoi(size.substr(0, x), &used_w);
-    height = std::stoi(size.substr(x + 1), &used_h);
-  } catch (const std::exception&) {
-    used_w = 0;
-  }
-  if (x == std::string::npos || used_w != x || used_h != size.size() - x - 1) {
-    throw std::invalid_argument("--size '" + size + "' is not WIDTHxHEIGHT, e.g. 1600x1200");
-  }
-}
-#endif
-
 }  // namespace
 
 void add_motion_command(CLI::App& app, int& status) {
@@ -57,8 +41,10 @@ void add_motion_command(CLI::App& app, int& status) {
       "motion",
       "A quantity of the muscles along a recorded motion (.mot/.sto): CSV, .sto and a plot");
   struct Options {
-    std::string model_path, motion_path, muscle_file, quantity = "mt_length", muscles = "all";
-    std::string mapping, pose, moment_coordinate, csv, sto, size = "800x600";
+    std::string model_path, motion_path, muscle_file, quantity = "muscle_tendon_length",
+                                                      muscles = "all";
+    std::string mapping, pose, moment_coordinate, csv, sto, size;
+    int width = 800, height = 600;
     std::vector<std::string> plots;
     bool print_mapping = false;
   };
@@ -69,11 +55,13 @@ void add_motion_command(CLI::App& app, int& status) {
   command->add_option("MOTION", o->motion_path, "the motion, an OpenSim .mot or .sto file");
   command->add_option("--muscle-file", o->muscle_file,
                       "the muscle file, if not beside the joint file");
-  command->add_option("--quantity", o->quantity,
-                      "one of: " + joined(motion_quantity_names()) + " (default mt_length)");
+  command->add_option(
+      "--quantity", o->quantity,
+      "one of: " + joined(motion_quantity_names()) + " (default muscle_tendon_length)");
   command->add_option("--muscles", o->muscles, "muscle names, comma-separated, or all (default)");
-  command->add_option("--moment-coord", o->moment_coordinate,
+  command->add_option("--moment-coordinate", o->moment_coordinate,
                       "the coordinate of moment arms and moments");
+  add_renamed_option(command, "--moment-coord", "--moment-coordinate", o->moment_coordinate);
   command->add_option("--mapping", o->mapping,
                       "a coordinate mapping file (default: by name, or the built-in OpenSim "
                       "gait mapping when the model has none of the motion's names)");
@@ -85,7 +73,9 @@ void add_motion_command(CLI::App& app, int& status) {
   command->add_option("--sto", o->sto, "write the curves as an OpenSim storage (.sto)");
   command->add_option("--plot", o->plots, "draw the curves over time: .png, .svg or .pdf")
       ->take_all();
-  command->add_option("--size", o->size, "plot size WIDTHxHEIGHT (default 800x600)");
+  command->add_option("--width", o->width, "plot width in pixels (default 800)");
+  command->add_option("--height", o->height, "plot height in pixels (default 600)");
+  add_renamed_option(command, "--size", "--width and --height", o->size);
   command->callback([o, &status] {
     try {
       if (o->print_mapping) {
@@ -101,8 +91,7 @@ void add_motion_command(CLI::App& app, int& status) {
       if (o->motion_path.empty()) throw std::invalid_argument("motion: name the motion file");
       const std::optional<MotionQuantity> quantity = parse_motion_quantity(o->quantity);
       if (!quantity) {
-        throw std::invalid_argument("unknown quantity '" + o->quantity + "'; use one of " +
-                                    joined(motion_quantity_names()));
+        throw std::invalid_argument(unknown_motion_quantity_message(o->quantity));
       }
       // Check the plot options before the work, so that a typo costs nothing.
 #ifdef RECONSIM_HAVE_RENDER
@@ -110,7 +99,9 @@ void add_motion_command(CLI::App& app, int& status) {
       for (const std::string& path : o->plots) {
         render::PlotFileOptions file;
         file.path = path;
-        parse_size(o->size, file.width, file.height);
+        file.width = o->width;
+        file.height = o->height;
+        if (!o->size.empty()) parse_size(o->size, file.width, file.height);
         render::validate_plot_file_options(file);
         plots.push_back(file);
       }
@@ -139,7 +130,7 @@ void add_motion_command(CLI::App& app, int& status) {
            quantity->engine == Quantity::ActiveMoment);
       if (about_a_coordinate && o->moment_coordinate.empty()) {
         throw std::invalid_argument(o->quantity +
-                                    " needs the coordinate it is about: --moment-coord NAME");
+                                    " needs the coordinate it is about: --moment-coordinate NAME");
       }
       MotionSeriesSpec spec;
       spec.quantity = *quantity;

@@ -8,6 +8,7 @@
 #include "cli/Commands.h"
 #include "cli/ModelArguments.h"
 #include "cli/MotionArguments.h"
+#include "cli/RenamedOptions.h"
 #include "cli/ResourcePaths.h"
 #include "io/CoordinateMapping.h"
 #include "io/ModelReader.h"
@@ -27,14 +28,17 @@ struct PictureArguments {
   std::string muscle_file;
   std::string pose;
   std::string view = "fitted";
-  std::string size = "800x600";
+  int width = 800;
+  int height = 600;
+  std::string size;  // --size WxH, renamed --width and --height
   std::string color_by = "group";
   std::string highlight;
   bool wireframe = false;
-  bool no_points = false;
-  bool no_floor = false;
-  bool frames = false;
-  bool joint_axes = false;
+  bool show_bones = true;
+  bool show_points = true;
+  bool show_floor = true;
+  bool show_frames = false;
+  bool show_joint_axes = false;
   std::vector<std::string> geometry_path;
   std::string out;
 };
@@ -53,16 +57,25 @@ void add_picture_options(CLI::App* command, PictureArguments& a) {
                       "coordinate values, e.g. knee_angle=-30,ankle_angle=10 (degrees for "
                       "rotational coordinates, metres for translational; others at defaults)");
   command->add_option("--view", a.view, "camera: " + joined(render::view_names()));
-  command->add_option("--size", a.size, "image size WIDTHxHEIGHT in pixels (default 800x600)");
+  // The flags are the Lua keys of rs.render with dashes (docs/glossary.md).
+  command->add_option("--width", a.width, "image width in pixels (default 800)");
+  command->add_option("--height", a.height, "image height in pixels (default 600)");
+  add_renamed_option(command, "--size", "--width and --height", a.size);
   command->add_option("--color-by", a.color_by,
                       "muscle colors: " + joined(render::color_mode_names()));
   command->add_option("--highlight", a.highlight,
                       "muscles to highlight, e.g. TIBPOST,SOL (NAME:k for a muscle's k-th point)");
   command->add_flag("--wireframe", a.wireframe, "bones as wireframes");
-  command->add_flag("--no-points", a.no_points, "hide the path points");
-  command->add_flag("--no-floor", a.no_floor, "hide the floor grid");
-  command->add_flag("--segment-frames", a.frames, "show each segment's frame");
-  command->add_flag("--joint-axes", a.joint_axes, "show the joints' rotation axes");
+  command->add_flag("--show-bones,!--no-show-bones", a.show_bones, "draw the bones (default)");
+  command->add_flag("--show-points,!--no-show-points", a.show_points,
+                    "draw the path points (default)");
+  command->add_flag("--show-floor,!--no-show-floor", a.show_floor, "draw the floor grid (default)");
+  command->add_flag("--show-frames", a.show_frames, "show each segment's frame");
+  command->add_flag("--show-joint-axes", a.show_joint_axes, "show the joints' rotation axes");
+  add_renamed_flag(command, "--no-points", "--no-show-points", a.show_points, false);
+  add_renamed_flag(command, "--no-floor", "--no-show-floor", a.show_floor, false);
+  add_renamed_flag(command, "--segment-frames", "--show-frames", a.show_frames, true);
+  add_renamed_flag(command, "--joint-axes", "--show-joint-axes", a.show_joint_axes, true);
   command
       ->add_option("--geometry-path", a.geometry_path,
                    "folders searched for bone files first (e.g. an OpenSim Geometry folder); "
@@ -73,18 +86,9 @@ void add_picture_options(CLI::App* command, PictureArguments& a) {
 render::RenderOptions render_options(const PictureArguments& a) {
   render::RenderOptions options;
   options.view = a.view;
-  const auto x = a.size.find('x');
-  std::size_t used_w = 0, used_h = 0;
-  try {
-    if (x == std::string::npos) throw std::invalid_argument("no x");
-    options.width = std::stoi(a.size.substr(0, x), &used_w);
-    options.height = std::stoi(a.size.substr(x + 1), &used_h);
-  } catch (const std::exception&) {
-    used_w = 0;
-  }
-  if (x == std::string::npos || used_w != x || used_h != a.size.size() - x - 1) {
-    throw std::invalid_argument("--size '" + a.size + "' is not WIDTHxHEIGHT, e.g. 1600x1200");
-  }
+  options.width = a.width;
+  options.height = a.height;
+  if (!a.size.empty()) parse_size(a.size, options.width, options.height);
   options.color_by = a.color_by;
   for (std::size_t begin = 0; begin < a.highlight.size();) {
     std::size_t end = a.highlight.find(',', begin);
@@ -93,10 +97,11 @@ render::RenderOptions render_options(const PictureArguments& a) {
     begin = end + 1;
   }
   options.wireframe = a.wireframe;
-  options.show_points = !a.no_points;
-  options.show_floor = !a.no_floor;
-  options.show_frames = a.frames;
-  options.show_joint_axes = a.joint_axes;
+  options.show_bones = a.show_bones;
+  options.show_points = a.show_points;
+  options.show_floor = a.show_floor;
+  options.show_frames = a.show_frames;
+  options.show_joint_axes = a.show_joint_axes;
   options.geometry_path = a.geometry_path;
   return options;
 }
@@ -208,12 +213,17 @@ void add_animate_command(CLI::App& app, int& status) {
   auto every = std::make_shared<int>(1);
   add_picture_options(command, *a);
   auto* coord_option =
-      command->add_option("--coord", *coordinate, "the coordinate to sweep, e.g. knee_angle");
+      command->add_option("--coordinate", *coordinate, "the coordinate to sweep, e.g. knee_angle");
+  auto* renamed_coord_option = add_renamed_option(command, "--coord", "--coordinate", *coordinate);
+  coord_option->excludes(renamed_coord_option);
   auto* from_option = command->add_option("--from", *from, "first value (degrees or metres)");
   auto* to_option = command->add_option("--to", *to, "last value (degrees or metres)");
   auto* motion_option = command->add_option(
       "--motion", *motion, "play a recorded motion (.mot/.sto) instead of a sweep");
-  motion_option->excludes(coord_option)->excludes(from_option)->excludes(to_option);
+  motion_option->excludes(coord_option)
+      ->excludes(renamed_coord_option)
+      ->excludes(from_option)
+      ->excludes(to_option);
   command
       ->add_option("--mapping", *mapping,
                    "with --motion: the coordinate mapping file (default as `reconsim motion`)")
@@ -242,7 +252,7 @@ void add_animate_command(CLI::App& app, int& status) {
         return;
       }
       if (coordinate->empty() || from_option->count() == 0 || to_option->count() == 0) {
-        throw std::invalid_argument("animate: needs --coord, --from and --to, or --motion");
+        throw std::invalid_argument("animate: needs --coordinate, --from and --to, or --motion");
       }
       const int c = require_coordinate(posed.loaded.model, *coordinate);
       const Coordinate& coord = posed.loaded.model.coordinates[c];

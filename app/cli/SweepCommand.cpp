@@ -3,10 +3,13 @@
 
 #include "cli/Commands.h"
 #include "cli/ModelArguments.h"
+#include "cli/RenamedOptions.h"
 #include "cli/ResourcePaths.h"
 #include "io/ModelReader.h"
 #include "io/NumberFormat.h"
 #include "model/Sweep.h"
+#include "plot/PlotData.h"
+#include "script/CoordinateDirection.h"
 
 namespace reconsim {
 
@@ -17,23 +20,6 @@ std::string quantity_names() {
   for (Quantity q : all_quantities())
     names += (names.empty() ? "" : ", ") + std::string(to_string(q));
   return names;
-}
-
-const char* quantity_unit(Quantity q) {
-  switch (q) {
-    case Quantity::NormalizedFiberLength:
-    case Quantity::TendonStrain:
-      return "1";
-    case Quantity::TendonForce:
-    case Quantity::ActiveForce:
-    case Quantity::PassiveForce:
-      return "N";
-    case Quantity::Moment:
-    case Quantity::ActiveMoment:
-      return "N m";
-    default:
-      return "m";
-  }
 }
 
 }  // namespace
@@ -51,7 +37,9 @@ void add_sweep_command(CLI::App& app, int& status) {
   command->add_option("MODEL", o->model_path, "a .jnt file or a model folder (default: shipped)");
   command->add_option("--muscle-file", o->muscle_file,
                       "the muscle file, if not beside the joint file");
-  command->add_option("--coord", o->coordinate, "the coordinate to sweep")->required();
+  auto* coordinate = command->add_option("--coordinate", o->coordinate, "the coordinate to sweep");
+  auto* renamed_coordinate = add_renamed_option(command, "--coord", "--coordinate", o->coordinate);
+  coordinate->excludes(renamed_coordinate);
   command->add_option("--from", o->from, "start (degrees, or metres for a translation)")
       ->required();
   command->add_option("--to", o->to, "end (degrees, or metres)")->required();
@@ -60,8 +48,9 @@ void add_sweep_command(CLI::App& app, int& status) {
   auto* muscles = command->add_option("--muscles", o->muscles, "muscle names, comma-separated");
   auto* group = command->add_option("--group", o->group, "a muscle group (its members)");
   muscles->excludes(group);
-  command->add_option("--moment-coord", o->moment_coordinate,
-                      "the coordinate of moment arms and moments (default: --coord)");
+  command->add_option("--moment-coordinate", o->moment_coordinate,
+                      "the coordinate of moment arms and moments (default: --coordinate)");
+  add_renamed_option(command, "--moment-coord", "--moment-coordinate", o->moment_coordinate);
   command->add_option("--pose", o->pose, "the other coordinates, e.g. knee_angle=-90");
   command->add_flag("--sum", o->sum,
                     "one summed curve; for a group's moment, only the members whose moment has "
@@ -73,12 +62,14 @@ void add_sweep_command(CLI::App& app, int& status) {
           load_model(o->model_path.empty() ? default_model_path() : o->model_path, o->muscle_file);
       for (const std::string& warning : loaded.warnings) std::cerr << warning << "\n";
       const Model& model = loaded.model;
+      if (o->coordinate.empty()) throw std::invalid_argument("sweep: needs --coordinate NAME");
       SweepRequest request;
       request.coordinate = require_coordinate(model, o->coordinate);
       const Coordinate& swept = model.coordinates[request.coordinate];
       request.from = coordinate_from_user(swept, o->from);
       request.to = coordinate_from_user(swept, o->to);
       request.step = coordinate_from_user(swept, o->step);
+      require_increasing_range(model, request.coordinate, request.from, request.to, "sweep");
       const auto quantity = parse_quantity(o->quantity);
       if (!quantity) {
         throw std::invalid_argument("unknown quantity '" + o->quantity + "'; use one of " +
@@ -107,7 +98,9 @@ void add_sweep_command(CLI::App& app, int& status) {
 
       const char* separator = o->csv ? "," : "\t";
       std::cout << swept.name << " (" << coordinate_unit(swept) << ")";
-      const std::string unit = std::string(" (") + quantity_unit(request.quantity) + ")";
+      // A ratio has no unit (""), as in plots and rs.motion: its header has none.
+      const std::string unit_name = quantity_unit(request.quantity);
+      const std::string unit = unit_name.empty() ? "" : " (" + unit_name + ")";
       if (request.sum) {
         std::cout << separator << (o->group.empty() ? "sum" : o->group) << " " << o->quantity
                   << unit;

@@ -173,7 +173,7 @@ TEST_F(Cli, EvalJsonReportsEveryMuscleAtThePose) {
 
 TEST_F(Cli, SweepCsvAgreesWithEval) {
   const CommandResult sweep =
-      run("sweep --coord knee_angle --from -90 --to 0 --step 30 --muscles RF,VASINT --csv");
+      run("sweep --coordinate knee_angle --from -90 --to 0 --step 30 --muscles RF,VASINT --csv");
   ASSERT_EQ(sweep.status, 0) << sweep.err;
   std::istringstream lines(sweep.out);
   std::string header, row;
@@ -193,7 +193,7 @@ TEST_F(Cli, SweepCsvAgreesWithEval) {
 
 TEST_F(Cli, SweepOfAGroupSumsItsMembersInItsDirection) {
   const CommandResult r =
-      run("sweep --coord hip_flexion --from -10 --to 120 --step 10 --group hip_ext --sum");
+      run("sweep --coordinate hip_flexion --from -10 --to 120 --step 10 --group hip_ext --sum");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out.substr(0, r.out.find('\n')), "hip_flexion (deg)\thip_ext moment (N m)");
   // Extension is negative hip flexion: the summed extension moments are negative.
@@ -208,6 +208,51 @@ TEST_F(Cli, SweepOfAGroupSumsItsMembersInItsDirection) {
   EXPECT_EQ(rows, 14);
 }
 
+// A renamed flag works for one version, with a warning that names the new one.
+TEST_F(Cli, RenamedFlagsStillWorkAndNameTheirNewSpelling) {
+  const CommandResult now =
+      run("sweep --coordinate knee_angle --from -90 --to 0 --step 45 --muscles RF "
+          "--moment-coordinate hip_flexion --csv");
+  ASSERT_EQ(now.status, 0) << now.err;
+  EXPECT_EQ(now.err, "");
+  const CommandResult old =
+      run("sweep --coord knee_angle --from -90 --to 0 --step 45 --muscles RF "
+          "--moment-coord hip_flexion --csv");
+  ASSERT_EQ(old.status, 0) << old.err;
+  EXPECT_EQ(old.out, now.out);
+  EXPECT_NE(old.err.find("warning: --coord is now --coordinate"), std::string::npos) << old.err;
+  EXPECT_NE(old.err.find("warning: --moment-coord is now --moment-coordinate"), std::string::npos)
+      << old.err;
+  // Both at once would name two coordinates.
+  const CommandResult both = run(
+      "sweep --coordinate knee_angle --coord ankle_angle --from -90 --to 0 --step 45 --muscles RF");
+  EXPECT_NE(both.status, 0);
+  EXPECT_NE(both.err.find("excludes"), std::string::npos) << both.err;
+  // info's muscle file is --muscle-file, as in every other command: --muscles names
+  // muscles, so there it is refused rather than read as a file.
+  const CommandResult info = run("info --muscles lower_limb_1990.msl");
+  EXPECT_NE(info.status, 0);
+  EXPECT_NE(info.err.find("info's muscle file is now --muscle-file"), std::string::npos)
+      << info.err;
+  const CommandResult file = run("info '" + test::shipped_model_dir() +
+                                 "/lower_limb_1990.jnt' --muscle-file '" +
+                                 test::shipped_muscle_file() + "'");
+  EXPECT_EQ(file.status, 0) << file.err;
+  EXPECT_NE(file.out.find("SOL"), std::string::npos);
+  // The renamed names are not advertised.
+  const CommandResult help = run("sweep --help");
+  EXPECT_NE(help.out.find("--coordinate"), std::string::npos);
+  EXPECT_EQ(help.out.find("--coord "), std::string::npos) << help.out;
+}
+
+// A ratio has no unit: its column header has none, as in plots and rs.motion.
+TEST_F(Cli, ARatioHasNoUnitInTheSweepHeader) {
+  const CommandResult r = run("sweep --coordinate knee_angle --from -90 --to 0 --step 45 "
+                              "--muscles RF --quantity normalized_fiber_length --csv");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.substr(0, r.out.find('\n')), "knee_angle (deg),RF") << r.out;
+}
+
 TEST_F(Cli, EvalAndSweepRejectBadArguments) {
   struct Case {
     const char* arguments;
@@ -218,13 +263,20 @@ TEST_F(Cli, EvalAndSweepRejectBadArguments) {
       {"eval --pose kneeangle=-30", "unknown coordinate 'kneeangle'"},
       {"eval --pose knee_angle=abc", "not a finite number"},
       {"eval --pose knee_angle", "not NAME=VALUE"},
-      {"sweep --coord knee_angle --from 0 --to -90 --step 1 --muscles RF", "backwards"},
-      {"sweep --coord knee_angle --from -90 --to 0 --step 0 --muscles RF", "step"},
-      {"sweep --coord knee_angle --from -90 --to 0 --step 1 --muscles XX", "unknown muscle 'XX'"},
-      {"sweep --coord knee_angle --from -90 --to 0 --step 1 --group nope", "unknown muscle group"},
-      {"sweep --coord knee_angle --from -90 --to 0 --step 1 --muscles RF --quantity speed",
+      {"sweep --coordinate knee_angle --from 0 --to -90 --step 1 --muscles RF", "backwards"},
+      {"sweep --coordinate knee_angle --from -90 --to 0 --step 0 --muscles RF", "step"},
+      {"sweep --coordinate knee_angle --from -90 --to 0 --step 1 --muscles XX", "unknown muscle 'XX'"},
+      {"sweep --coordinate knee_angle --from -90 --to 0 --step 1 --group nope", "unknown muscle group"},
+      {"sweep --coordinate knee_angle --from -90 --to 0 --step 1 --muscles RF --quantity speed",
        "unknown quantity 'speed'"},
-      {"sweep --coord knee_angle --from -90 --to 0 --step 1", "--muscles or --group"},
+      {"sweep --coordinate knee_angle --from -90 --to 0 --step 1", "--muscles or --group"},
+      // A backward or empty range says which way the coordinate runs.
+      {"sweep --coordinate knee_angle --from 0 --to -90 --step 1 --muscles RF",
+       "sweep: the range from 0 deg to -90 deg runs backwards; give from < to: knee_angle runs "
+       "from -90 deg (flexion: knee_bend) to 0 deg (extension: knee_ext)"},
+      {"sweep --coordinate ankle_angle --from 10 --to 10 --step 1 --muscles SOL",
+       "the range from 10 deg to 10 deg is empty"},
+      {"sweep --from -90 --to 0 --step 1 --muscles RF", "needs --coordinate"},
   };
   for (const Case& c : cases) {
     const CommandResult r = run(c.arguments);

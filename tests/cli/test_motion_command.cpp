@@ -155,12 +155,12 @@ class MotionCommand : public ::testing::Test {
 TEST_F(MotionCommand, TheWalkGivesTheLibrarysLengthsAsCsvStoAndAPlotOfTheRequestedSize) {
   if (!fs::exists(walk_path())) GTEST_SKIP() << "no " << walk_path();
   ASSERT_EQ(run("motion " + model() + " '" + walk_path() +
-                "' --quantity mt_length --muscles all --csv " + path("walk.csv") + " --sto " +
-                path("walk.sto") + " --plot " + path("walk.png") + " --size 640x480"),
+                "' --quantity muscle_tendon_length --muscles all --csv " + path("walk.csv") + " --sto " +
+                path("walk.sto") + " --plot " + path("walk.png") + " --width 640 --height 480"),
             0)
       << err_;
   const Motion walk = read_motion(walk_path());
-  const MotionSeries series = library_series(walk, opensim_gait_to_lower_limb_1990(), "mt_length");
+  const MotionSeries series = library_series(walk, opensim_gait_to_lower_limb_1990(), "muscle_tendon_length");
   ASSERT_EQ(series.labels.size(), shipped_model().muscles.size());
 
   const Table csv = parse_csv(slurp(dir_ / "walk.csv"));
@@ -188,12 +188,12 @@ TEST_F(MotionCommand, TheWalkGivesTheLibrarysLengthsAsCsvStoAndAPlotOfTheRequest
 
 TEST_F(MotionCommand, NamedMusclesAndANormalizedQuantityOnTheSmallMotion) {
   ASSERT_EQ(run("motion " + model() + " " + path("small.mot") +
-                " --quantity mt_length_normalized --muscles VASLAT,SOL --csv " + path("n.csv")),
+                " --quantity muscle_tendon_length_normalized --muscles VASLAT,SOL --csv " + path("n.csv")),
             0)
       << err_;
   const Motion small = read_motion((dir_ / "small.mot").string());
   const MotionSeries series = library_series(small, opensim_gait_to_lower_limb_1990(),
-                                             "mt_length_normalized", {"VASLAT", "SOL"});
+                                             "muscle_tendon_length_normalized", {"VASLAT", "SOL"});
   const Table csv = parse_csv(slurp(dir_ / "n.csv"));
   expect_equal_to_library(csv, series);
   // The vasti lengthen as the knee flexes to 70 degrees in frame 2.
@@ -207,7 +207,7 @@ TEST_F(MotionCommand, WithoutOutputsTheCsvGoesToStdoutAndAMotionAloneUsesTheShip
   ASSERT_EQ(run("motion " + path("small.mot") + " --muscles SOL"), 0) << err_;
   const Motion small = read_motion((dir_ / "small.mot").string());
   expect_equal_to_library(parse_csv(out_), library_series(small, opensim_gait_to_lower_limb_1990(),
-                                                          "mt_length", {"SOL"}));
+                                                          "muscle_tendon_length", {"SOL"}));
 }
 
 TEST_F(MotionCommand, AMotionNamingTheModelsCoordinatesIsPlayedByName) {
@@ -221,7 +221,7 @@ TEST_F(MotionCommand, AMotionNamingTheModelsCoordinatesIsPlayedByName) {
       << err_;
   const Motion own = read_motion((dir_ / "own.mot").string());
   const MotionSeries series =
-      library_series(own, CoordinateMapping{}, "mt_length", {"VASLAT", "MEDGAS"});
+      library_series(own, CoordinateMapping{}, "muscle_tendon_length", {"VASLAT", "MEDGAS"});
   const Table csv = parse_csv(slurp(dir_ / "own.csv"));
   expect_equal_to_library(csv, series);
   EXPECT_GT(csv.rows[2][1], csv.rows[0][1] + 0.01);  // VASLAT stretched by 90 degrees of flexion
@@ -251,7 +251,7 @@ TEST_F(MotionCommand, PrintMappingGivesTheBuiltInMappingAsEditableText) {
       << err_;
   const Motion small = read_motion((dir_ / "small.mot").string());
   const CoordinateMapping mapping = parse_coordinate_mapping(edited, "edited");
-  const MotionSeries series = library_series(small, mapping, "mt_length", {"EXTDIG"});
+  const MotionSeries series = library_series(small, mapping, "muscle_tendon_length", {"EXTDIG"});
   expect_equal_to_library(parse_csv(slurp(dir_ / "e.csv")), series);
 }
 
@@ -303,14 +303,18 @@ TEST_F(MotionCommand, UnknownMusclesAndQuantitiesAreRefusedByName) {
   EXPECT_NE(err_.find("NOPE"), std::string::npos) << err_;
   EXPECT_EQ(run("motion " + model() + " " + path("small.mot") + " --quantity mt_lenght"), 1);
   EXPECT_NE(err_.find("unknown quantity 'mt_lenght'"), std::string::npos) << err_;
-  EXPECT_NE(err_.find("mt_length_normalized"), std::string::npos) << err_;  // the list
+  EXPECT_NE(err_.find("muscle_tendon_length_normalized"), std::string::npos) << err_;  // the list
+  // The names before 0.5.0 say the new one.
+  EXPECT_EQ(run("motion " + model() + " " + path("small.mot") + " --quantity mt_length"), 1);
+  EXPECT_NE(err_.find("quantity 'mt_length' is now 'muscle_tendon_length'"), std::string::npos)
+      << err_;
   EXPECT_EQ(run("motion " + model() + " " + path("small.mot") + " --quantity moment_arm"), 1);
   EXPECT_NE(err_.find("coordinate"), std::string::npos) << err_;
 }
 
 TEST_F(MotionCommand, MomentArmsAlongTheMotionAboutANamedCoordinate) {
   ASSERT_EQ(run("motion " + model() + " " + path("small.mot") +
-                " --quantity moment_arm --moment-coord knee_angle --muscles VASLAT,BIFEMSH"),
+                " --quantity moment_arm --moment-coordinate knee_angle --muscles VASLAT,BIFEMSH"),
             0)
       << err_;
   const Motion small = read_motion((dir_ / "small.mot").string());
@@ -330,7 +334,7 @@ TEST_F(MotionCommand, MomentArmsAlongTheMotionAboutANamedCoordinate) {
 #ifdef RECONSIM_HAVE_RENDER
 TEST_F(MotionCommand, AnimateAMotionWritesEveryNthFrame) {
   ASSERT_EQ(run("animate " + model() + " --motion " + path("small.mot") + " --every 2 --out " +
-                path("frames") + " --size 96x64 --no-floor"),
+                path("frames") + " --width 96 --height 64 --no-show-floor"),
             0)
       << err_;
   // Frames 0, 2 and 4 of five.
@@ -345,9 +349,9 @@ TEST_F(MotionCommand, AnimateAMotionWritesEveryNthFrame) {
 
   // A sweep's options and a motion exclude each other; a sweep still needs its three.
   EXPECT_NE(run("animate " + model() + " --motion " + path("small.mot") +
-                " --coord knee_angle --out " + path("x")),
+                " --coordinate knee_angle --out " + path("x")),
             0);
-  EXPECT_EQ(run("animate " + model() + " --coord knee_angle --from 0 --out " + path("x")), 1);
+  EXPECT_EQ(run("animate " + model() + " --coordinate knee_angle --from 0 --out " + path("x")), 1);
   EXPECT_NE(err_.find("--motion"), std::string::npos) << err_;
   EXPECT_EQ(run("animate " + model() + " --motion " + path("small.mot") + " --every 0 --out " +
                 path("x")),
@@ -358,7 +362,7 @@ TEST_F(MotionCommand, AnimateAMotionWritesEveryNthFrame) {
 TEST_F(MotionCommand, AnimateTheWalkEveryTwentiethFrame) {
   if (!fs::exists(walk_path())) GTEST_SKIP() << "no " << walk_path();
   ASSERT_EQ(run("animate " + model() + " --motion '" + walk_path() + "' --every 20 --out " +
-                path("walk") + " --size 160x120"),
+                path("walk") + " --width 160 --height 120"),
             0)
       << err_;
   // 211 frames: 0, 20, ..., 200.

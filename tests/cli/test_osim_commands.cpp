@@ -118,7 +118,7 @@ TEST_F(OsimCommands, TheWalkPlaysThroughGait2392) {
   if (!fs::exists(gait2392()) || !fs::exists(walk)) GTEST_SKIP() << "the OpenSim data is absent";
   const fs::path csv = dir_ / "walk.csv";
   const Result r = run("motion '" + gait2392().string() + "' '" + walk.string() +
-                       "' --quantity mt_length --csv '" + csv.string() + "'");
+                       "' --quantity muscle_tendon_length --csv '" + csv.string() + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   std::istringstream lines(read_text(csv));
   std::string header, line;

@@ -78,7 +78,7 @@ class RenderCommand : public ::testing::Test {
 
 TEST_F(RenderCommand, WithNoDisplayWritesAPngOfTheRequestedSizeAndLeavesNoXServer) {
   const fs::path png = dir_ / "lateral.png";
-  ASSERT_EQ(run_headless("render --view lateral --size 320x200 --color-by force "
+  ASSERT_EQ(run_headless("render --view lateral --width 320 --height 200 --color-by force "
                          "--highlight TIBPOST --out '" + png.string() + "'"),
             0)
       << err_;
@@ -88,7 +88,7 @@ TEST_F(RenderCommand, WithNoDisplayWritesAPngOfTheRequestedSizeAndLeavesNoXServe
 
 TEST_F(RenderCommand, AnimateWritesNumberedFramesOfTheSweep) {
   const fs::path frames = dir_ / "knee";
-  ASSERT_EQ(run_headless("animate --coord knee_angle --from 0 --to -90 --frames 3 --size 64x48 "
+  ASSERT_EQ(run_headless("animate --coordinate knee_angle --from 0 --to -90 --frames 3 --width 64 --height 48 "
                          "--out '" + frames.string() + "'"),
             0)
       << err_;
@@ -104,9 +104,11 @@ TEST_F(RenderCommand, BadArgumentsAreClearErrorsAndWriteNothing) {
   const std::string out = " --out '" + png.string() + "'";
   EXPECT_EQ(run_headless("render --view sideways" + out), 1);
   EXPECT_NE(err_.find("sideways"), std::string::npos) << err_;
+  // --size is --width and --height now; for one version it still works, with a warning.
   EXPECT_EQ(run_headless("render --size 20x" + out), 1);
   EXPECT_NE(err_.find("WIDTHxHEIGHT"), std::string::npos) << err_;
-  EXPECT_EQ(run_headless("render --size 10x10" + out), 1);
+  EXPECT_NE(err_.find("warning: --size is now --width and --height"), std::string::npos) << err_;
+  EXPECT_EQ(run_headless("render --width 10 --height 10" + out), 1);
   EXPECT_NE(err_.find("out of range"), std::string::npos) << err_;
   EXPECT_EQ(run_headless("render --color-by mood" + out), 1);
   EXPECT_NE(err_.find("mood"), std::string::npos) << err_;
@@ -115,7 +117,7 @@ TEST_F(RenderCommand, BadArgumentsAreClearErrorsAndWriteNothing) {
   EXPECT_EQ(run_headless("render --pose knee_angle=45" + out), 1);
   EXPECT_NE(err_.find("knee_angle"), std::string::npos) << err_;
   EXPECT_EQ(run_headless("render --out /nonexistent-folder/x.png"), 1);
-  EXPECT_EQ(run_headless("animate --coord elbow --from 0 --to 1 --out '" +
+  EXPECT_EQ(run_headless("animate --coordinate elbow --from 0 --to 1 --out '" +
                          (dir_ / "e").string() + "'"),
             1);
   EXPECT_NE(err_.find("elbow"), std::string::npos) << err_;
