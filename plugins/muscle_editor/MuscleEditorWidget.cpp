@@ -32,17 +32,18 @@ struct ParameterField {
   MuscleParameter parameter;
   const char* name;  // objectName suffix (the later dialect's keyword)
   const char* label;
-  double scale;  // display units per SI unit
+  double scale;      // display units per SI unit
+  const char* unit;  // of the API field (docs/glossary.md)
 };
 const ParameterField kParameters[5] = {
-    {MuscleParameter::MaxForce, "max_force", "Peak force (N)", 1.0},
+    {MuscleParameter::MaxForce, "max_force", "Peak force (N)", 1.0, "N"},
     {MuscleParameter::OptimalFiberLength, "optimal_fiber_length", "Optimal fiber length (mm)",
-     kMillimetresPerMetre},
+     kMillimetresPerMetre, "m"},
     {MuscleParameter::TendonSlackLength, "tendon_slack_length", "Tendon slack length (mm)",
-     kMillimetresPerMetre},
+     kMillimetresPerMetre, "m"},
     {MuscleParameter::PennationAngle, "pennation_angle", "Pennation angle (deg)",
-     radians_to_degrees(1.0)},
-    {MuscleParameter::Activation, "activation", "Activation (0 to 1)", 1.0},
+     radians_to_degrees(1.0), "deg"},
+    {MuscleParameter::Activation, "activation", "Activation (0 to 1)", 1.0, "no unit, 0 to 1"},
 };
 
 QString shown(double value) {
@@ -92,6 +93,7 @@ MuscleEditorWidget::MuscleEditorWidget(sdk::ModelSession* session, QWidget* pare
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::ExtendedSelection);
   table_->setMinimumHeight(120);
+  table_->setToolTip(tr("The path points, 1-based in Lua; positions in m (shown here in mm)"));
   layout->addWidget(table_, 1);
 
   // The current point: segment and position by typing.
@@ -107,6 +109,8 @@ MuscleEditorWidget::MuscleEditorWidget(sdk::ModelSession* session, QWidget* pare
     positionEdits_[k] = new QLineEdit(point);
     positionEdits_[k]->setObjectName(QStringLiteral("point.%1").arg(kAxisNames[k]));
     positionEdits_[k]->setMinimumWidth(60);
+    positionEdits_[k]->setToolTip(
+        tr("Lua: m:move_point(muscle, index, {x, y, z}), in m (shown here in mm)"));
     pointGrid->addWidget(positionEdits_[k], 2, 1 + k);
     connect(positionEdits_[k], &QLineEdit::editingFinished, this,
             &MuscleEditorWidget::commitTypedPosition);
@@ -117,6 +121,7 @@ MuscleEditorWidget::MuscleEditorWidget(sdk::ModelSession* session, QWidget* pare
   stepSize_->setRange(0.01, 100.0);
   stepSize_->setDecimals(2);
   stepSize_->setValue(1.0);
+  stepSize_->setToolTip(tr("The step of the +/- buttons, in mm"));
   pointGrid->addWidget(stepSize_, 4, 0);
   for (int k = 0; k < 3; ++k) {
     auto* steps = new QHBoxLayout;
@@ -178,7 +183,13 @@ MuscleEditorWidget::MuscleEditorWidget(sdk::ModelSession* session, QWidget* pare
   for (int i = 0; i < 5; ++i) {
     parameterEdits_[i] = new QLineEdit(parameters);
     parameterEdits_[i]->setObjectName(QStringLiteral("param.") + kParameters[i].name);
-    form->addRow(tr(kParameters[i].label), parameterEdits_[i]);
+    // The label reads well; the tooltip names the field as scripts and files have it.
+    const ParameterField& field = kParameters[i];
+    parameterEdits_[i]->setToolTip(
+        field.scale == 1.0 || field.parameter == MuscleParameter::PennationAngle
+            ? tr("Lua: muscle.%1 (%2)").arg(field.name, field.unit)
+            : tr("Lua: muscle.%1 (%2; shown here in mm)").arg(field.name, field.unit));
+    form->addRow(tr(field.label), parameterEdits_[i]);
     connect(parameterEdits_[i], &QLineEdit::editingFinished, this,
             [this, i] { commitParameter(i); });
   }
@@ -541,9 +552,8 @@ void MuscleEditorWidget::addPoint() {
   }
   if (a < 0) return;
   const State& state = session_->state();
-  const Eigen::Vector3d middle =
-      0.5 * (point_in_root(session_->model(), muscle.points[a], state) +
-             point_in_root(session_->model(), muscle.points[b], state));
+  const Eigen::Vector3d middle = 0.5 * (point_in_root(session_->model(), muscle.points[a], state) +
+                                        point_in_root(session_->model(), muscle.points[b], state));
   const int segment = muscle.points[currentPoint() >= 0 ? currentPoint() : a].segment;
   const Eigen::Vector3d local = state.segment_to_root[segment].inverse().apply(middle);
   if (apply(AddPathPoint{muscle.name, b, model.segments[segment].name, local})) {

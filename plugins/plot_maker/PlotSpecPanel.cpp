@@ -54,9 +54,12 @@ PlotSpecPanel::PlotSpecPanel(QWidget* parent) : QWidget(parent) {
     quantityBox_->addItem(QString::fromStdString(quantity_label(q)), QString(to_string(q)));
   }
   quantityBox_->setCurrentIndex(quantityBox_->findData(QString(to_string(Quantity::Moment))));
+  quantityBox_->setToolTip(tr("Lua and CLI: quantity (rs.plot{quantity = ...}, --quantity)"));
   form->addRow(tr("Plot"), quantityBox_);
 
   coordinateBox_ = makeMenu(QStringLiteral("coordinate"), this);
+  coordinateBox_->setToolTip(
+      tr("Lua and CLI: coordinate (rs.plot{coordinate = ...}, --coordinate)"));
   form->addRow(tr("versus"), coordinateBox_);
 
   auto makeRangeBox = [this](const QString& name) {
@@ -67,6 +70,8 @@ PlotSpecPanel::PlotSpecPanel(QWidget* parent) : QWidget(parent) {
   };
   fromBox_ = makeRangeBox(QStringLiteral("from"));
   toBox_ = makeRangeBox(QStringLiteral("to"));
+  fromBox_->setToolTip(tr("Lua and CLI: from, in deg (m for a translation)"));
+  toBox_->setToolTip(tr("Lua and CLI: to, in deg (m for a translation)"));
   form->addRow(tr("from"), fromBox_);
   form->addRow(tr("to"), toBox_);
 
@@ -75,21 +80,26 @@ PlotSpecPanel::PlotSpecPanel(QWidget* parent) : QWidget(parent) {
   pointsBox_->setRange(2, kMostPointsInMenu);
   pointsBox_->setValue(kDefaultPoints);
   pointsBox_->setKeyboardTracking(false);
+  pointsBox_->setToolTip(tr("Lua: points, the curve's sample points, both ends included"));
   form->addRow(tr("points"), pointsBox_);
 
   momentBox_ = makeMenu(QStringLiteral("momentCoordinate"), this);
-  momentBox_->setToolTip(tr("The coordinate moment arms and moments are taken about"));
+  momentBox_->setToolTip(
+      tr("The coordinate moment arms and moments are taken about (Lua and CLI: "
+         "moment_coordinate, --moment-coordinate)"));
   form->addRow(tr("about"), momentBox_);
 
   layout->addWidget(new QLabel(tr("Muscles"), this));
   muscleList_ = makeChoiceList(QStringLiteral("muscles"), this);
+  muscleList_->setToolTip(tr("Lua and CLI: muscles, one curve each"));
   layout->addWidget(muscleList_, 2);
   layout->addWidget(new QLabel(tr("Groups"), this));
   groupList_ = makeChoiceList(QStringLiteral("groups"), this);
+  groupList_->setToolTip(tr("Lua: groups, one summed curve each"));
   layout->addWidget(groupList_, 1);
   membersBox_ = new QCheckBox(tr("Each member of a group"), this);
   membersBox_->setObjectName(QStringLiteral("groupMembers"));
-  membersBox_->setToolTip(tr("Off: one curve per group, the sum of its members"));
+  membersBox_->setToolTip(tr("Off: one curve per group, the sum of its members (Lua: members)"));
   layout->addWidget(membersBox_);
 
   auto changed = [this] {
