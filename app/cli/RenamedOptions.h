@@ -26,6 +26,18 @@ CLI::Option* add_renamed_option(CLI::App* command, const std::string& old_name,
       ->each([old_name, new_name](const std::string&) { warn_renamed(old_name, new_name); });
 }
 
+// A renamed option given together with its new name: one value named twice. (A
+// CLI11 `excludes` would print the hidden name in --help.)
+inline void reject_both(const CLI::Option* option, const CLI::Option* renamed) {
+  if (option->count() > 0 && renamed->count() > 0) {
+    // get_name() is empty for a hidden option.
+    const std::string old_name = "--" + renamed->get_lnames().front();
+    const std::string new_name = "--" + option->get_lnames().front();
+    throw std::invalid_argument(old_name + " is the old name of " + new_name + ": give " +
+                                new_name + " once");
+  }
+}
+
 // The flag `old_name` sets `variable` to `value` (--no-points: show_points = false).
 inline CLI::Option* add_renamed_flag(CLI::App* command, const std::string& old_name,
                                      const std::string& new_name, bool& variable, bool value) {

@@ -215,15 +215,11 @@ void add_animate_command(CLI::App& app, int& status) {
   auto* coord_option =
       command->add_option("--coordinate", *coordinate, "the coordinate to sweep, e.g. knee_angle");
   auto* renamed_coord_option = add_renamed_option(command, "--coord", "--coordinate", *coordinate);
-  coord_option->excludes(renamed_coord_option);
   auto* from_option = command->add_option("--from", *from, "first value (degrees or metres)");
   auto* to_option = command->add_option("--to", *to, "last value (degrees or metres)");
   auto* motion_option = command->add_option(
       "--motion", *motion, "play a recorded motion (.mot/.sto) instead of a sweep");
-  motion_option->excludes(coord_option)
-      ->excludes(renamed_coord_option)
-      ->excludes(from_option)
-      ->excludes(to_option);
+  motion_option->excludes(coord_option)->excludes(from_option)->excludes(to_option);
   command
       ->add_option("--mapping", *mapping,
                    "with --motion: the coordinate mapping file (default as `reconsim motion`)")
@@ -239,6 +235,10 @@ void add_animate_command(CLI::App& app, int& status) {
   command->add_option("--out", a->out, "a folder for PNG frames, or the .ogv file")->required();
   command->callback([=, &status] {
     try {
+      reject_both(coord_option, renamed_coord_option);
+      if (!motion->empty() && renamed_coord_option->count() > 0) {
+        throw std::invalid_argument("--motion plays a recorded motion: it takes no --coordinate");
+      }
       const render::RenderOptions options = render_options(*a);
       PosedModel posed = load_posed(*a);
       render::validate_options(options, &posed.loaded.model);

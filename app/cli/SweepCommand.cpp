@@ -39,7 +39,6 @@ void add_sweep_command(CLI::App& app, int& status) {
                       "the muscle file, if not beside the joint file");
   auto* coordinate = command->add_option("--coordinate", o->coordinate, "the coordinate to sweep");
   auto* renamed_coordinate = add_renamed_option(command, "--coord", "--coordinate", o->coordinate);
-  coordinate->excludes(renamed_coordinate);
   command->add_option("--from", o->from, "start (degrees, or metres for a translation)")
       ->required();
   command->add_option("--to", o->to, "end (degrees, or metres)")->required();
@@ -56,8 +55,9 @@ void add_sweep_command(CLI::App& app, int& status) {
                     "one summed curve; for a group's moment, only the members whose moment has "
                     "the group's direction (e.g. extension for hip_ext)");
   command->add_flag("--csv", o->csv, "CSV (the default output is a plain table)");
-  command->callback([o, &status] {
+  command->callback([o, coordinate, renamed_coordinate, &status] {
     try {
+      reject_both(coordinate, renamed_coordinate);
       const LoadedModel loaded =
           load_model(o->model_path.empty() ? default_model_path() : o->model_path, o->muscle_file);
       for (const std::string& warning : loaded.warnings) std::cerr << warning << "\n";

@@ -227,7 +227,9 @@ TEST_F(Cli, RenamedFlagsStillWorkAndNameTheirNewSpelling) {
   const CommandResult both = run(
       "sweep --coordinate knee_angle --coord ankle_angle --from -90 --to 0 --step 45 --muscles RF");
   EXPECT_NE(both.status, 0);
-  EXPECT_NE(both.err.find("excludes"), std::string::npos) << both.err;
+  EXPECT_NE(both.err.find("--coord is the old name of --coordinate: give --coordinate once"),
+            std::string::npos)
+      << both.err;
   // info's muscle file is --muscle-file, as in every other command: --muscles names
   // muscles, so there it is refused rather than read as a file.
   const CommandResult info = run("info --muscles lower_limb_1990.msl");
