@@ -4,9 +4,12 @@
 // function added there without a way to call it here fails the test.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
+#include <set>
 #include <string>
 
 #include "cli/CommandLine.h"
@@ -138,6 +141,53 @@ TEST_F(LuaTableKeysTest, EveryRenamedKeySaysItsNewName) {
     }
   }
   EXPECT_GE(checked, 8);  // coordinate in sweep, plot, plot_data, animate; moment_coordinate
+}
+
+// A documented function whose signature shows a table of options (`{key =, ...}`)
+// declares its keys, and the keys the signature shows are among them: a function
+// documented without a declaration is caught here.
+TEST(LuaTableKeys, EveryDocumentedTableOfOptionsIsDeclared) {
+  add_program_lua_functions();
+  const std::vector<LuaTableKeys> all = lua_table_keys();
+  // Tables of data, not options (LuaTableKeys.h): m:set{NAME = value}.
+  const std::set<std::string> data = {"Model:set"};
+  const std::regex heading(R"(^#+ `(reconsim|Model)([.:])([A-Za-z_]+)(.*))");
+  const std::regex key(R"(\b([a-z_]+) =)");
+  int checked = 0;
+  for (const char* doc : {"/docs/lua-api.md", "/docs/plots.md", "/docs/motions.md"}) {
+    std::ifstream in(test::source_dir() + doc);
+    ASSERT_TRUE(in.good()) << doc;
+    for (std::string line; std::getline(in, line);) {
+      std::smatch match;
+      if (!std::regex_search(line, match, heading)) continue;
+      const std::string function =
+          (match[1] == "reconsim" ? "rs" : "Model") + std::string(match[2]) + std::string(match[3]);
+      const std::string rest = match[4];
+      // The table's keys: `name =` inside the outermost braces of the signature.
+      const std::size_t open = rest.find('{');
+      if (open == std::string::npos || data.count(function)) continue;
+      std::vector<std::string> shown;
+      const std::string inside = rest.substr(open);
+      for (auto it = std::sregex_iterator(inside.begin(), inside.end(), key);
+           it != std::sregex_iterator(); ++it) {
+        shown.push_back((*it)[1]);
+      }
+      if (shown.empty()) continue;  // {x, y, z}: a vector
+      const auto declared = std::find_if(
+          all.begin(), all.end(), [&](const LuaTableKeys& t) { return t.function == function; });
+      if (declared == all.end()) {
+        ADD_FAILURE() << doc << ": " << function
+                      << " takes a table of options but declares no keys (LuaTableKeys.h)";
+        continue;
+      }
+      for (const std::string& k : shown) {
+        EXPECT_NE(std::find(declared->keys.begin(), declared->keys.end(), k), declared->keys.end())
+            << doc << ": " << function << " shows the key " << k << ", which it does not take";
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 6);
 }
 
 TEST(LuaTableKeys, TheClosestKeyIsALikelyTypoOrNone) {
