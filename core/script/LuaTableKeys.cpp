@@ -52,8 +52,13 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return d[n][m];
 }
 
-const LuaTableKeys* find_table(const std::vector<LuaTableKeys>& all, const std::string& function) {
-  for (const LuaTableKeys& t : all) {
+// The declaration of `function`, without copying the registry: checks run on every
+// call. An added declaration replaces the core's of the same name.
+const LuaTableKeys* find_table(const std::string& function) {
+  for (const LuaTableKeys& t : added_tables()) {
+    if (t.function == function) return &t;
+  }
+  for (const LuaTableKeys& t : kCoreTables) {
     if (t.function == function) return &t;
   }
   return nullptr;
@@ -121,8 +126,7 @@ std::string closest_key(const std::string& key, const std::vector<std::string>& 
 }
 
 void check_lua_table_keys(lua_State* L, int index, const std::string& function) {
-  const std::vector<LuaTableKeys> all = lua_table_keys();
-  const LuaTableKeys* table = find_table(all, function);
+  const LuaTableKeys* table = find_table(function);
   if (!table) throw std::logic_error(function + " declares no table keys (LuaTableKeys.h)");
   index = lua_absindex(L, index);
   if (lua_type(L, index) != LUA_TTABLE) {
