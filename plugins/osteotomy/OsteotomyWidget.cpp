@@ -40,11 +40,13 @@ QString shown(double value) {
 }
 
 // Three fields x, y, z named `<prefix>.x` ... in a row of `grid`.
+// `tip` names the field as m:osteotomy{...} takes it (docs/glossary.md).
 void addTriple(QGridLayout* grid, int row, const QString& label, const QString& prefix,
-               std::array<QLineEdit*, 3>& edits, QWidget* parent) {
+               std::array<QLineEdit*, 3>& edits, QWidget* parent, const QString& tip) {
   grid->addWidget(new QLabel(label, parent), row, 0);
   for (int k = 0; k < 3; ++k) {
     edits[k] = new QLineEdit(parent);
+    edits[k]->setToolTip(tip);
     edits[k]->setObjectName(prefix + QStringLiteral(".") + kAxisNames[k]);
     edits[k]->setPlaceholderText(QString::fromLatin1(kAxisNames[k]));
     edits[k]->setMinimumWidth(40);
@@ -105,7 +107,7 @@ OsteotomyWidget::OsteotomyWidget(sdk::ModelSession* session, QWidget* parent)
   bone->addWidget(new QLabel(tr("Bone"), this));
   segmentBox_ = new QComboBox(this);
   segmentBox_->setObjectName(QStringLiteral("osteotomySegment"));
-  segmentBox_->setToolTip(tr("The segment to cut"));
+  segmentBox_->setToolTip(tr("The segment to cut (Lua: m:osteotomy{segment = ...})"));
   bone->addWidget(segmentBox_, 1);
   auto* place = new QPushButton(tr("Center plane"), this);
   place->setObjectName(QStringLiteral("centerPlane"));
@@ -116,8 +118,10 @@ OsteotomyWidget::OsteotomyWidget(sdk::ModelSession* session, QWidget* parent)
   // The cutting plane, in the bone's frame.
   auto* plane = new QGroupBox(tr("Cutting plane (segment frame)"), this);
   auto* planeGrid = new QGridLayout(plane);
-  addTriple(planeGrid, 0, tr("Point (mm)"), QStringLiteral("plane.point"), pointEdits_, plane);
-  addTriple(planeGrid, 1, tr("Normal"), QStringLiteral("plane.normal"), normalEdits_, plane);
+  addTriple(planeGrid, 0, tr("Point (mm)"), QStringLiteral("plane.point"), pointEdits_, plane,
+            tr("Lua: point = {x, y, z}, in m (shown here in mm)"));
+  addTriple(planeGrid, 1, tr("Normal"), QStringLiteral("plane.normal"), normalEdits_, plane,
+            tr("Lua: normal = {x, y, z} (any length but zero)"));
   planeGrid->addWidget(new QLabel(tr("Moving"), plane), 2, 0);
   movingBox_ = new QComboBox(plane);
   movingBox_->setObjectName(QStringLiteral("movingSide"));
@@ -125,7 +129,7 @@ OsteotomyWidget::OsteotomyWidget(sdk::ModelSession* session, QWidget* parent)
   movingBox_->addItem(tr("Proximal fragment"), static_cast<int>(Osteotomy::Moving::Proximal));
   movingBox_->setToolTip(
       tr("Distal: the fragment carrying the joints away from the model's root (the leg below "
-         "a femoral cut)"));
+         "a femoral cut). Lua: moving = \"distal\" or \"proximal\""));
   planeGrid->addWidget(movingBox_, 2, 1, 1, 3);
   planLabel_ = new QLabel(plane);
   planLabel_->setObjectName(QStringLiteral("osteotomyPlan"));
@@ -136,15 +140,18 @@ OsteotomyWidget::OsteotomyWidget(sdk::ModelSession* session, QWidget* parent)
   // The repositioning of the moving fragment.
   auto* move = new QGroupBox(tr("Reposition the fragment (segment frame)"), this);
   auto* moveGrid = new QGridLayout(move);
-  addTriple(moveGrid, 0, tr("Translate (mm)"), QStringLiteral("translate"), translationEdits_,
-            move);
-  addTriple(moveGrid, 1, tr("Rotation axis"), QStringLiteral("rotate.axis"), axisEdits_, move);
+  addTriple(moveGrid, 0, tr("Translate (mm)"), QStringLiteral("translate"), translationEdits_, move,
+            tr("Lua: translate = {x, y, z}, in m (shown here in mm)"));
+  addTriple(moveGrid, 1, tr("Rotation axis"), QStringLiteral("rotate.axis"), axisEdits_, move,
+            tr("Lua: rotate = {axis = {x, y, z}, ...}"));
   moveGrid->addWidget(new QLabel(tr("Angle (deg)"), move), 2, 0);
   angleEdit_ = new QLineEdit(move);
   angleEdit_->setObjectName(QStringLiteral("rotate.angle"));
   angleEdit_->setMinimumWidth(40);
+  angleEdit_->setToolTip(tr("Lua: rotate = {angle = ..., ...}, in deg"));
   moveGrid->addWidget(angleEdit_, 2, 1);
-  addTriple(moveGrid, 3, tr("Pivot (mm)"), QStringLiteral("rotate.pivot"), pivotEdits_, move);
+  addTriple(moveGrid, 3, tr("Pivot (mm)"), QStringLiteral("rotate.pivot"), pivotEdits_, move,
+            tr("Lua: rotate = {pivot = {x, y, z}, ...}, in m (shown here in mm)"));
   layout->addWidget(move);
 
   view3d_ = new OsteotomyView3D(this);
