@@ -18,7 +18,7 @@
 #include "cli/ModelArguments.h"
 #include "cli/MotionArguments.h"
 #include "io/CoordinateMapping.h"
-#include "io/ModelWriter.h"  // write_file_atomically
+#include "io/AtomicFile.h"
 #include "io/MotionFile.h"
 #include "plot/MotionSeries.h"
 #include "script/LuaExtensions.h"

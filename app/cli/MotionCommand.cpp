@@ -11,7 +11,7 @@
 #include "cli/MotionArguments.h"
 #include "cli/ResourcePaths.h"
 #include "io/ModelReader.h"
-#include "io/ModelWriter.h"  // write_file_atomically
+#include "io/AtomicFile.h"
 #ifdef RECONSIM_HAVE_RENDER
 #include "render/PlotFiles.h"
 #endif

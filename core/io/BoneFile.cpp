@@ -19,6 +19,7 @@
 #include <system_error>
 #include <vector>
 
+#include "io/AtomicFile.h"
 #include "io/ParseError.h"
 
 namespace reconsim {
@@ -559,30 +560,7 @@ void write_bone_file(const BoneMesh& mesh, BoneFileFormat format, std::ostream& 
 void write_bone_file(const BoneMesh& mesh, BoneFileFormat format, const std::string& path) {
   // Format (and validate) first, so an unwritable mesh never touches the disk.
   const std::string text = format_bone_file(mesh, format);
-  const std::string temp_path = path + ".tmp";
-  std::error_code ignored;
-  {
-    std::ofstream out(temp_path, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      throw std::runtime_error("cannot write bone file '" + path + "': cannot create '" +
-                               temp_path + "': " + system_message(errno));
-    }
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();  // flushes; a full disk shows up here
-    if (!out) {
-      const int error_number = errno;
-      std::filesystem::remove(temp_path, ignored);
-      throw std::runtime_error("cannot write bone file '" + path + "': writing '" + temp_path +
-                               "' failed: " + system_message(error_number));
-    }
-  }
-  // rename replaces the old file in one step (also on Windows, via std::filesystem).
-  std::error_code ec;
-  std::filesystem::rename(temp_path, path, ec);
-  if (ec) {
-    std::filesystem::remove(temp_path, ignored);
-    throw std::runtime_error("cannot write bone file '" + path + "': " + ec.message());
-  }
+  write_file_atomically(path, text);
 }
 
 }  // namespace reconsim

@@ -37,7 +37,7 @@ BoneMesh parse_bone_file(const std::string& text, const std::string& file_name);
 // non-finite coordinate), before writing anything; std::runtime_error if the stream fails.
 void write_bone_file(const BoneMesh& mesh, BoneFileFormat format, std::ostream& out);
 
-// Writes to path + ".tmp" and then renames it over path, so a failed write never destroys an
+// Writes through write_file_atomically (AtomicFile.h), so a failed write never destroys an
 // existing file. Throws like the stream version, std::runtime_error naming the path otherwise.
 void write_bone_file(const BoneMesh& mesh, BoneFileFormat format, const std::string& path);
 

@@ -194,26 +194,6 @@ void write_muscle_file(const Model& model, std::ostream& out) {
   for (const Muscle& muscle : model.muscles) write_muscle(out, model, muscle);
 }
 
-void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + temporary);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::filesystem::remove(temporary);
-      throw std::runtime_error("cannot write " + temporary + " (disk full?)");
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::filesystem::remove(temporary);
-    throw std::runtime_error("cannot rename " + temporary + " to " + path + ": " + error.message());
-  }
-}
-
 SavedFiles save_model(const Model& model, const std::string& directory,
                       const std::string& base_name, bool overwrite) {
   namespace fs = std::filesystem;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "io/AtomicFile.h"  // write_file_atomically, which save_model uses, for its callers
 #include "model/Model.h"
 
 namespace reconsim {
@@ -27,8 +28,5 @@ struct SavedFiles {
 // Refuses (std::runtime_error) to replace existing files unless `overwrite`.
 SavedFiles save_model(const Model& model, const std::string& directory,
                       const std::string& base_name, bool overwrite = false);
-
-// Writes `text` to `path` through a temporary file and a rename.
-void write_file_atomically(const std::string& path, const std::string& text);
 
 }  // namespace reconsim

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "io/ModelWriter.h"
+#include "io/AtomicFile.h"
 #include "io/ParseError.h"
 
 namespace reconsim {

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "io/AtomicFile.h"
 #include "io/ModelWriter.h"
 #include "io/NumberFormat.h"
 #include "model/Kinematics.h"

@@ -15,9 +15,9 @@ namespace reconsim::render {
 vtkSmartPointer<vtkRenderWindow> make_offscreen_window(vtkRenderer* renderer, int width,
                                                        int height);
 
-// Renders the window and writes its image as a PNG: to a temporary file beside
-// `path`, renamed over `path` once complete, so a failure never leaves a
-// half-written image (and never touches an existing one). Throws
+// Renders the window and writes its image as a PNG through write_file_atomically_with
+// (io/AtomicFile.h), so a failure never leaves a half-written image (and never
+// touches an existing one). Throws
 // std::runtime_error naming the path when the folder is missing or unwritable
 // or the write fails.
 void write_png(vtkRenderWindow* window, const std::string& path);
@@ -25,8 +25,5 @@ void write_png(vtkRenderWindow* window, const std::string& path);
 // Throws std::runtime_error when `path` cannot be written (its folder is missing
 // or not writable, or it is a folder): checked before any rendering starts.
 void check_writable(const std::string& path);
-
-// A temporary name beside `path`, unique to this process and call.
-std::string temporary_path_for(const std::string& path);
 
 }  // namespace reconsim::render

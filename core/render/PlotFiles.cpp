@@ -12,7 +12,9 @@
 #include <fstream>
 #include <memory>
 #include <stdexcept>
+#include <type_traits>
 
+#include "io/AtomicFile.h"
 #include "render/ImageWriter.h"
 #include "render/PlotChart.h"
 #include "render/PrivateDisplay.h"
@@ -30,54 +32,35 @@ std::string lower_extension(const std::string& path) {
   return extension;
 }
 
-// Moves a finished temporary file over `path`; removes it on failure.
-void commit(const std::string& temporary, const std::string& path) {
+// VTK's exporters report no errors: a file they left missing or empty is a failure.
+void require_written(const std::string& temporary, const std::string& path) {
   std::error_code error;
   if (!fs::is_regular_file(temporary, error) || fs::file_size(temporary, error) == 0) {
-    fs::remove(temporary, error);
-    throw std::runtime_error(path + ": error: cannot write the plot (nothing was written)");
-  }
-  fs::rename(temporary, path, error);
-  if (error) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw std::runtime_error(path + ": error: cannot write the plot: " + error.message());
+    throw std::runtime_error("cannot write the plot " + path + " (nothing was written)");
   }
 }
 
 void write_csv(const PlotData& data, const std::string& path) {
-  const std::string text = plot_csv(data);
-  const std::string temporary = temporary_path_for(path);
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(temporary, ignored);
-      throw std::runtime_error(path + ": error: cannot write the plot's values");
-    }
-  }
-  commit(temporary, path);
+  write_file_atomically(path, plot_csv(data));
 }
 
 // The exporters write the context items (the chart) of the window's renderers as
 // vectors: lines as paths, text as text.
 template <class Exporter>
 void export_vectors(vtkRenderWindow* window, const std::string& path, const char* title) {
-  const std::string temporary = temporary_path_for(path);
   window->Render();
-  vtkNew<Exporter> exporter;
-  exporter->SetRenderWindow(window);
-  exporter->SetFileName(temporary.c_str());
-  exporter->SetTitle(title);
-  exporter->Write();
-  commit(temporary, path);
-}
-
-void configure_svg(vtkSVGExporter* exporter) {
-  exporter->SetTextAsPath(false);  // searchable, selectable labels
-  exporter->SetDrawBackground(true);
+  write_file_atomically_with(path, [&](const std::string& temporary) {
+    vtkNew<Exporter> exporter;
+    if constexpr (std::is_same_v<Exporter, vtkSVGExporter>) {
+      exporter->SetTextAsPath(false);  // searchable, selectable labels
+      exporter->SetDrawBackground(true);
+    }
+    exporter->SetRenderWindow(window);
+    exporter->SetFileName(temporary.c_str());
+    exporter->SetTitle(title);
+    exporter->Write();
+    require_written(temporary, path);
+  });
 }
 
 }  // namespace
@@ -93,11 +76,11 @@ void validate_plot_file_options(const PlotFileOptions& options) {
   const auto& known = plot_file_extensions();
   if (std::find(known.begin(), known.end(), extension) == known.end()) {
     throw std::invalid_argument(options.path +
-                                ": error: a plot file ends in .png, .svg, .pdf or .csv");
+                                ": a plot file ends in .png, .svg, .pdf or .csv");
   }
   if (extension == ".csv") return;
   if (options.width < 16 || options.width > 8192 || options.height < 16 || options.height > 8192) {
-    throw std::invalid_argument(options.path + ": error: the plot's size " +
+    throw std::invalid_argument(options.path + ": the plot's size " +
                                 std::to_string(options.width) + "x" +
                                 std::to_string(options.height) + " is outside 16..8192");
   }

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "io/AtomicFile.h"
 #include "model/Evaluation.h"
 #include "render/CameraPresets.h"
 #include "render/ImageWriter.h"
@@ -63,7 +64,7 @@ RenderResult render_pose_sequence(const Model& model, const std::vector<PoseValu
     if (output.empty()) throw std::runtime_error("pose sequence: no output folder named");
     fs::create_directories(output, error);
     if (!fs::is_directory(output, error)) {
-      throw std::runtime_error(output + ": error: cannot create the folder for the frames");
+      throw std::runtime_error(output + ": cannot create the folder for the frames");
     }
     check_writable((fs::path(output) / frame_name(0)).string());
   } else {
@@ -98,36 +99,29 @@ RenderResult render_pose_sequence(const Model& model, const std::vector<PoseValu
     grab->SetInput(window);
     grab->SetInputBufferTypeToRGB();
     grab->ReadFrontBufferOff();
-    const std::string temporary = temporary_path_for(output);
-    vtkNew<vtkOggTheoraWriter> movie;
-    movie->SetInputConnection(grab->GetOutputPort());
-    movie->SetFileName(temporary.c_str());
-    movie->SetRate(sequence.frames_per_second);
-    movie->SetQuality(2);
-    window->Render();
-    grab->Modified();
-    movie->Start();
-    for (std::size_t k = 0; k < poses.size() && movie->GetError() == 0; ++k) {
-      if (k > 0) {
-        set_frame(k);
-        window->Render();
-        grab->Modified();
+    write_file_atomically_with(output, [&](const std::string& temporary) {
+      vtkNew<vtkOggTheoraWriter> movie;
+      movie->SetInputConnection(grab->GetOutputPort());
+      movie->SetFileName(temporary.c_str());
+      movie->SetRate(sequence.frames_per_second);
+      movie->SetQuality(2);
+      window->Render();
+      grab->Modified();
+      movie->Start();
+      for (std::size_t k = 0; k < poses.size() && movie->GetError() == 0; ++k) {
+        if (k > 0) {
+          set_frame(k);
+          window->Render();
+          grab->Modified();
+        }
+        movie->Write();
       }
-      movie->Write();
-    }
-    movie->End();
-    const bool failed = movie->GetError() != 0 || !fs::is_regular_file(temporary, error) ||
-                        fs::file_size(temporary, error) == 0;
-    if (failed) {
-      fs::remove(temporary, error);
-      throw std::runtime_error(output + ": error: cannot write the movie");
-    }
-    fs::rename(temporary, output, error);
-    if (error) {
+      movie->End();
       std::error_code ignored;
-      fs::remove(temporary, ignored);
-      throw std::runtime_error(output + ": error: cannot write the movie: " + error.message());
-    }
+      if (movie->GetError() != 0 || fs::file_size(temporary, ignored) == 0 || ignored) {
+        throw std::runtime_error("cannot write the movie " + output);
+      }
+    });
     result.files.push_back(output);
   }
   result.warnings = scene.warnings();

@@ -339,15 +339,19 @@ class HostTest : public QObject {
     const QByteArray original = readAll(file);
     const QByteArray originalMuscles = readAll(d->muscleFile());
     QVERIFY(d->apply(ChangeTendonLength{"SOL", 0.02, LengthUnit::Metres}));
-    // The writer goes through FILE.tmp; a folder in its way makes the save fail.
-    QVERIFY(QDir().mkpath(file + QStringLiteral(".tmp/blocked")));
+    // A folder in the joint file's place makes the save fail before anything is
+    // written (the writer's temporary files have unique names: nothing else blocks it).
+    const QString moved = file + QStringLiteral(".moved");
+    QVERIFY(QFile::rename(file, moved));
+    QVERIFY(QDir().mkpath(file + QStringLiteral("/blocked")));
     QVERIFY(!window_->saveDocument(d));
     QVERIFY(!window_->lastError().isEmpty());
-    QCOMPARE(readAll(file), original);
     QCOMPARE(readAll(d->muscleFile()), originalMuscles);
     QVERIFY(d->isModified());
+    QVERIFY(QDir(file).removeRecursively());
+    QVERIFY(QFile::rename(moved, file));
+    QCOMPARE(readAll(file), original);
     // Out of the way, the save works and the model reads back with the edit.
-    QVERIFY(QDir(file + QStringLiteral(".tmp")).removeRecursively());
     QVERIFY(window_->saveDocument(d));
     QVERIFY(!d->isModified());
     auto reread = DocumentSession::open(file);

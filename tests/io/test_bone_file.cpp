@@ -321,13 +321,6 @@ TEST_F(BoneFileOnDisk, FailedWriteKeepsExistingFile) {
   const fs::path path = dir_ / "bone.asc";
   write_text(path, kTetra);
 
-  // The temporary file cannot be created (a directory is in the way).
-  fs::create_directory(dir_ / "bone.asc.tmp");
-  EXPECT_THROW(write_bone_file(cube_mesh(), BoneFileFormat::NormAscii, path.string()),
-               std::runtime_error);
-  EXPECT_EQ(read_text(path), kTetra);
-  fs::remove(dir_ / "bone.asc.tmp");
-
   // An invalid mesh fails before anything is written.
   BoneMesh bad = cube_mesh();
   bad.polygons[0][0] = 99;
@@ -351,7 +344,17 @@ TEST_F(BoneFileOnDisk, FailedRenameLeavesNoTemporary) {
   EXPECT_THROW(write_bone_file(cube_mesh(), BoneFileFormat::NormAscii, target.string()),
                std::runtime_error);
   EXPECT_EQ(read_text(target / "keep.txt"), "keep");
-  EXPECT_FALSE(fs::exists(dir_ / "target.tmp"));
+  for (const auto& entry : fs::directory_iterator(dir_)) {
+    EXPECT_EQ(entry.path().filename(), "target") << "left behind: " << entry.path();
+  }
+}
+
+TEST_F(BoneFileOnDisk, AUsersDotTmpFileIsNeverTouched) {
+  const fs::path path = dir_ / "bone.asc";
+  write_text(dir_ / "bone.asc.tmp", "mine");
+  write_bone_file(cube_mesh(), BoneFileFormat::NormAscii, path.string());
+  EXPECT_EQ(read_bone_file(path.string()), cube_mesh());
+  EXPECT_EQ(read_text(dir_ / "bone.asc.tmp"), "mine");
 }
 
 TEST_F(BoneFileOnDisk, ReadErrorsNameTheFile) {
