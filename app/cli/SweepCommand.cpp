@@ -4,6 +4,7 @@
 #include "cli/Commands.h"
 #include "cli/ModelArguments.h"
 #include "cli/ResourcePaths.h"
+#include "io/Csv.h"
 #include "io/ModelReader.h"
 #include "io/NumberFormat.h"
 #include "model/Sweep.h"
@@ -106,13 +107,18 @@ void add_sweep_command(CLI::App& app, int& status) {
       const SweepResult result = sweep(model, pose, request);
 
       const char* separator = o->csv ? "," : "\t";
-      std::cout << swept.name << " (" << coordinate_unit(swept) << ")";
+      // CSV headers are quoted as RFC 4180 says (a name may hold a comma); the plain
+      // table is for reading.
+      auto header = [&](const std::string& text) { return o->csv ? csv_field(text) : text; };
+      std::cout << header(swept.name + " (" + coordinate_unit(swept) + ")");
       const std::string unit = std::string(" (") + quantity_unit(request.quantity) + ")";
       if (request.sum) {
-        std::cout << separator << (o->group.empty() ? "sum" : o->group) << " " << o->quantity
-                  << unit;
+        std::cout << separator
+                  << header((o->group.empty() ? "sum" : o->group) + " " + o->quantity + unit);
       } else {
-        for (int m : request.muscles) std::cout << separator << model.muscles[m].name << unit;
+        for (int m : request.muscles) {
+          std::cout << separator << header(model.muscles[m].name + unit);
+        }
       }
       std::cout << "\n";
       for (std::size_t i = 0; i < result.x.size(); ++i) {

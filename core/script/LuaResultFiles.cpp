@@ -4,7 +4,9 @@
 #include <filesystem>
 #include <sstream>
 
-#include "io/ModelWriter.h"
+#include "io/AtomicFile.h"
+#include "io/Csv.h"
+#include "io/NumberFormat.h"
 #include "script/LuaBinding.h"
 #include "script/ScriptRunner.h"
 
@@ -49,8 +51,7 @@ int write_csv(lua_State* L) {
   lua_pop(L, 1);
   if (columns.empty()) throw std::runtime_error("write_csv needs a table with x, y or curves");
   std::ostringstream out;
-  for (std::size_t c = 0; c < names.size(); ++c) out << (c ? "," : "") << names[c];
-  out << "\n";
+  out << csv_row(names) << "\n";  // a curve's name may hold a comma or a quote
   std::size_t rows = 0;
   for (const auto& column : columns) rows = std::max(rows, column.size());
   for (std::size_t r = 0; r < rows; ++r) {
