@@ -14,6 +14,7 @@
 
 #include "cli/LuaRenderFunctions.h"
 #include "cli/ModelArguments.h"
+#include "model/NameSuggestion.h"
 #include "plot/PlotData.h"
 #include "render/PlotFiles.h"
 #include "script/LuaExtensions.h"
@@ -51,8 +52,9 @@ PlotData compute_from_arguments(const char* function, const LuaArgumentTable& ar
   spec.coordinate = args.string("coord", "");
   const int c = model.find_coordinate(spec.coordinate);
   if (c < 0) {
-    throw std::invalid_argument(std::string(function) + ": unknown coordinate '" + spec.coordinate +
-                                "'");
+    throw std::invalid_argument(std::string(function) + ": " +
+                                unknown_name_message(model, ModelNameKind::Coordinate,
+                                                     spec.coordinate));
   }
   const Coordinate& coordinate = model.coordinates[c];
   // The coordinate's own range unless the script gives one (degrees or metres).

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "io/TokenStream.h"
+#include "model/NameSuggestion.h"
 #include "model/Units.h"
 
 namespace reconsim {
@@ -31,13 +32,15 @@ std::vector<std::string> split(const std::string& text, char separator) {
 
 int require_coordinate(const Model& model, const std::string& name) {
   const int index = model.find_coordinate(name);
-  if (index < 0) throw std::invalid_argument("unknown coordinate '" + name + "'");
+  if (index < 0) {
+    throw std::invalid_argument(unknown_name_message(model, ModelNameKind::Coordinate, name));
+  }
   return index;
 }
 
 int require_group(const Model& model, const std::string& name) {
   const int index = model.find_group(name);
-  if (index < 0) throw std::invalid_argument("unknown muscle group '" + name + "'");
+  if (index < 0) throw std::invalid_argument(unknown_name_message(model, ModelNameKind::Group, name));
   return index;
 }
 
@@ -72,7 +75,7 @@ std::vector<int> parse_muscle_list(const Model& model, const std::string& list) 
   std::vector<int> muscles;
   for (const std::string& name : split(list, ',')) {
     const int m = model.find_muscle(name);
-    if (m < 0) throw std::invalid_argument("unknown muscle '" + name + "'");
+    if (m < 0) throw std::invalid_argument(unknown_name_message(model, ModelNameKind::Muscle, name));
     muscles.push_back(m);
   }
   if (muscles.empty()) throw std::invalid_argument("no muscles named");

@@ -3,8 +3,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "io/Csv.h"
 #include "io/NumberFormat.h"
 #include "model/Evaluation.h"
+#include "model/NameSuggestion.h"
 #include "plot/PlotData.h"
 
 namespace reconsim {
@@ -64,16 +66,6 @@ std::vector<double> time_derivative(const std::vector<double>& t, const std::vec
                (h1 + 2 * h2) / (h2 * (h1 + h2)) * q[n - 1];
   }
   return d;
-}
-
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (char ch : text) {
-    if (ch == '"') quoted += '"';
-    quoted += ch;
-  }
-  return quoted + "\"";
 }
 
 }  // namespace
@@ -144,7 +136,7 @@ MotionSeries compute_motion_series(const Model& model, const State& pose, const 
   }
   for (const std::string& name : spec.muscles) {
     const int m = model.find_muscle(name);
-    if (m < 0) throw std::invalid_argument("no muscle named '" + name + "' in the model");
+    if (m < 0) throw std::invalid_argument(unknown_name_message(model, ModelNameKind::Muscle, name));
     muscles.push_back(m);
   }
   if (muscles.empty()) throw std::invalid_argument("the model has no muscles");
@@ -156,8 +148,8 @@ MotionSeries compute_motion_series(const Model& model, const State& pose, const 
     }
     moment_coordinate = model.find_coordinate(spec.moment_coordinate);
     if (moment_coordinate < 0) {
-      throw std::invalid_argument("no coordinate named '" + spec.moment_coordinate +
-                                  "' in the model");
+      throw std::invalid_argument(
+          unknown_name_message(model, ModelNameKind::Coordinate, spec.moment_coordinate));
     }
   }
 

@@ -126,7 +126,7 @@ int model_group(lua_State* L) {
   const Model& model = check_model(L, 1)->model();
   const std::string name = luaL_checkstring(L, 2);
   const int g = model.find_group(name);
-  if (g < 0) throw std::runtime_error("unknown muscle group '" + name + "'");
+  if (g < 0) throw std::runtime_error(unknown_name_message(model, ModelNameKind::Group, name));
   std::vector<std::string> names;
   for (int m : model.groups[g].muscles) names.push_back(model.muscles[m].name);
   push_names(L, names);
@@ -153,7 +153,7 @@ Selection select_muscles(lua_State* L, const Model& model, int index) {
   if (lua_type(L, index) == LUA_TSTRING) {
     const std::string name = lua_tostring(L, index);
     const int g = model.find_group(name);
-    if (g < 0) throw std::runtime_error("unknown muscle group '" + name + "'");
+    if (g < 0) throw std::runtime_error(unknown_name_message(model, ModelNameKind::Group, name));
     s.muscles = model.groups[g].muscles;
     int coordinate = -1;
     group_direction(model, name, coordinate, s.direction);

@@ -13,6 +13,7 @@
 #include "io/NumberFormat.h"
 #include "model/Evaluation.h"
 #include "model/Kinematics.h"
+#include "model/NameSuggestion.h"
 #include "model/Units.h"
 #include "script/LuaExtensions.h"
 #include "surgery/SurgerySession.h"
@@ -103,13 +104,13 @@ inline MuscleHandle& check_muscle(lua_State* L, int index) {
 
 inline int coordinate_index(const Model& model, const std::string& name) {
   const int c = model.find_coordinate(name);
-  if (c < 0) throw std::runtime_error("unknown coordinate '" + name + "'");
+  if (c < 0) throw std::runtime_error(unknown_name_message(model, ModelNameKind::Coordinate, name));
   return c;
 }
 
 inline int muscle_by_name(const Model& model, const std::string& name) {
   const int m = model.find_muscle(name);
-  if (m < 0) throw std::runtime_error("unknown muscle '" + name + "'");
+  if (m < 0) throw std::runtime_error(unknown_name_message(model, ModelNameKind::Muscle, name));
   return m;
 }
 

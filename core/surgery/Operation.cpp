@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "model/NameSuggestion.h"
 #include "model/Units.h"
 #include "surgery/Osteotomy.h"
 
@@ -35,19 +36,19 @@ std::string quoted(const std::string& s) {
 
 int muscle_index(const Model& model, const std::string& name) {
   const int m = model.find_muscle(name);
-  if (m < 0) fail("unknown muscle '" + name + "'");
+  if (m < 0) fail(unknown_name_message(model, ModelNameKind::Muscle, name));
   return m;
 }
 
 int segment_index(const Model& model, const std::string& name) {
   const int s = model.find_segment(name);
-  if (s < 0) fail("unknown segment '" + name + "'");
+  if (s < 0) fail(unknown_name_message(model, ModelNameKind::Segment, name));
   return s;
 }
 
 int coordinate_index(const Model& model, const std::string& name) {
   const int c = model.find_coordinate(name);
-  if (c < 0) fail("unknown coordinate '" + name + "'");
+  if (c < 0) fail(unknown_name_message(model, ModelNameKind::Coordinate, name));
   return c;
 }
 

@@ -10,6 +10,7 @@
 
 #include "model/Kinematics.h"
 #include "model/MusclePath.h"
+#include "model/NameSuggestion.h"
 #include "model/MuscleTendon.h"
 #include "surgery/BoneCutter.h"
 
@@ -48,7 +49,7 @@ Eigen::Vector3d joint_origin(const Model& model, const State& state, int joint, 
 OsteotomyPlan plan_osteotomy(const Model& model, const Osteotomy& op) {
   OsteotomyPlan plan;
   plan.segment = model.find_segment(op.segment);
-  if (plan.segment < 0) fail("unknown segment '" + op.segment + "'");
+  if (plan.segment < 0) fail(unknown_name_message(model, ModelNameKind::Segment, op.segment));
   check_finite(op.point, "plane point");
   check_finite(op.normal, "plane normal");
   check_finite(op.translation, "translation");

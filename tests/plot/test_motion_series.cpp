@@ -239,12 +239,12 @@ TEST(MotionSeries, BadRequestsAreRefusedWithAMessage) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message(spec_of("mt_length", {"SOL", "NOSUCH"})).find("no muscle named 'NOSUCH'"),
+  EXPECT_NE(message(spec_of("mt_length", {"SOL", "NOSUCH"})).find("unknown muscle 'NOSUCH'"),
             std::string::npos);
   EXPECT_NE(message(spec_of("moment_arm")).find("needs the coordinate"), std::string::npos);
   MotionSeriesSpec arm = spec_of("moment");
   arm.moment_coordinate = "elbow";
-  EXPECT_NE(message(arm).find("no coordinate named 'elbow'"), std::string::npos);
+  EXPECT_NE(message(arm).find("unknown coordinate 'elbow'"), std::string::npos);
   Motion empty = motion;
   empty.time.clear();
   empty.rows.clear();
