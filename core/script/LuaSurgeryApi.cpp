@@ -8,6 +8,7 @@
 
 #include "io/ModelWriter.h"
 #include "io/SegmentSurface.h"
+#include "script/LuaAmounts.h"
 #include "script/LuaBinding.h"
 #include "script/ScriptRunner.h"
 #include "surgery/AttachToBone.h"
@@ -42,25 +43,34 @@ int apply_and_return(lua_State* L, const Op& op) {
   return 0;
 }
 
-static int change_tendon(lua_State* L, double sign, LengthUnit unit) {
-  return apply_and_return(
-      L, ChangeTendonLength{luaL_checkstring(L, 2), sign * luaL_checknumber(L, 3), unit});
+static int change_tendon(lua_State* L, double sign, LengthUnit unit, const char* function) {
+  const std::string muscle = luaL_checkstring(L, 2);
+  const double amount = unit == LengthUnit::Percent
+                            ? luaL_checknumber(L, 3)
+                            : length_change_argument(L, 3, check_model(L, 1)->model(), muscle,
+                                                     MuscleParameter::TendonSlackLength, function);
+  return apply_and_return(L, ChangeTendonLength{muscle, sign * amount, unit});
 }
 int model_lengthen_tendon(lua_State* L) {
-  return change_tendon(L, +1, LengthUnit::Metres);
+  return change_tendon(L, +1, LengthUnit::Metres, "lengthen_tendon");
 }
 int model_shorten_tendon(lua_State* L) {
-  return change_tendon(L, -1, LengthUnit::Metres);
+  return change_tendon(L, -1, LengthUnit::Metres, "shorten_tendon");
 }
 int model_lengthen_tendon_percent(lua_State* L) {
-  return change_tendon(L, +1, LengthUnit::Percent);
+  return change_tendon(L, +1, LengthUnit::Percent, "lengthen_tendon_percent");
 }
 int model_shorten_tendon_percent(lua_State* L) {
-  return change_tendon(L, -1, LengthUnit::Percent);
+  return change_tendon(L, -1, LengthUnit::Percent, "shorten_tendon_percent");
 }
 int model_change_fiber_length(lua_State* L) {
+  const std::string muscle = luaL_checkstring(L, 2);
   return apply_and_return(
-      L, ChangeFiberLength{luaL_checkstring(L, 2), luaL_checknumber(L, 3), LengthUnit::Metres});
+      L, ChangeFiberLength{muscle,
+                           length_change_argument(L, 3, check_model(L, 1)->model(), muscle,
+                                                  MuscleParameter::OptimalFiberLength,
+                                                  "change_fiber_length"),
+                           LengthUnit::Metres});
 }
 int model_change_fiber_length_percent(lua_State* L) {
   return apply_and_return(
@@ -259,7 +269,7 @@ int model_osteotomy(lua_State* L) {
   op.segment = string_field(L, 2, "segment", "osteotomy");
   op.point = vector_field(L, 2, "point", op.point, true, "osteotomy");
   op.normal = vector_field(L, 2, "normal", op.normal, true, "osteotomy");
-  op.translation = vector_field(L, 2, "translate", op.translation, false, "osteotomy");
+  op.translation = displacement_field(L, 2, "translate", op.translation, "osteotomy");
   const int moving = lua_getfield(L, 2, "moving");
   if (moving != LUA_TNIL) {
     const std::string side = moving == LUA_TSTRING ? lua_tostring(L, -1) : "";
@@ -278,11 +288,7 @@ int model_osteotomy(lua_State* L) {
     check_keys(L, table, {"axis", "angle", "pivot"}, "osteotomy rotate");
     op.axis = vector_field(L, table, "axis", op.axis, true, "osteotomy rotate");
     op.pivot = vector_field(L, table, "pivot", op.pivot, false, "osteotomy rotate");
-    if (lua_getfield(L, table, "angle") != LUA_TNUMBER) {
-      luaL_error(L, "osteotomy rotate needs angle = DEGREES");
-    }
-    op.angle = degrees_to_radians(lua_tonumber(L, -1));
-    lua_pop(L, 1);
+    op.angle = angle_field_radians(L, table, "angle", "osteotomy rotate");
   } else if (rotate != LUA_TNIL) {
     luaL_error(L,
                "osteotomy: rotate must be a table {axis = {x, y, z}, angle = DEGREES, pivot = "
