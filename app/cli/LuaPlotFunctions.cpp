@@ -24,7 +24,8 @@ namespace reconsim {
 namespace {
 
 const std::set<std::string> kSpecKeys = {"model",  "quantity", "coord",  "from",    "to",
-                                         "points", "muscles",  "groups", "members", "moment_coord"};
+                                         "points", "muscles",  "groups", "members", "moment_coord",
+                                         "sum"};
 
 std::string quantity_names() {
   std::string names;
@@ -67,9 +68,15 @@ PlotData compute_from_arguments(const char* function, const LuaArgumentTable& ar
   spec.muscles = args.strings("muscles");
   spec.groups = args.strings("groups");
   spec.group_members = args.boolean("members", false);
+  spec.sum_muscles = args.boolean("sum", false);  // muscles = {...} as one summed curve
   if (spec.muscles.empty() && spec.groups.empty()) {
     throw std::invalid_argument(std::string(function) +
                                 ": needs muscles = {...} or groups = {...}");
+  }
+  if (spec.sum_muscles && spec.muscles.empty()) {
+    throw std::invalid_argument(std::string(function) +
+                                ": sum = true adds up muscles = {...} (a group's curve is its "
+                                "sum already)");
   }
   try {
     return compute_plot(model, *view.pose, spec);

@@ -5,9 +5,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "io/Csv.h"
 #include "io/NumberFormat.h"
 #include "model/Evaluation.h"
 #include "model/MusclePath.h"
+#include "model/NameSuggestion.h"
 #include "model/Units.h"
 
 namespace reconsim {
@@ -85,15 +87,29 @@ PlotPlan plan_plot(const Model& model, const State& pose, const PlotSpec& spec) 
     plotted[m] = true;
     plan.curves.push_back({model.muscles[m].name, {m}, false, 0});
   };
+  std::vector<int> summed;  // with sum_muscles: the listed muscles, each once
   for (const std::string& name : spec.muscles) {
     const int m = model.find_muscle(name);
-    if (m < 0) throw std::invalid_argument("the plot names an unknown muscle '" + name + "'");
-    add_muscle_curve(m);
+    if (m < 0) {
+      throw std::invalid_argument("the plot names an " +
+                                  unknown_name_message(model, ModelNameKind::Muscle, name));
+    }
+    if (!spec.sum_muscles) {
+      add_muscle_curve(m);
+    } else if (std::find(summed.begin(), summed.end(), m) == summed.end()) {
+      summed.push_back(m);
+    }
+  }
+  if (!summed.empty()) {
+    std::string label;
+    for (int m : summed) label += (label.empty() ? "" : " + ") + model.muscles[m].name;
+    plan.curves.push_back({label, summed, true, 0});
   }
   for (const std::string& name : spec.groups) {
     const int g = model.find_group(name);
     if (g < 0) {
-      throw std::invalid_argument("the plot names an unknown muscle group '" + name + "'");
+      throw std::invalid_argument("the plot names an " +
+                                  unknown_name_message(model, ModelNameKind::Group, name));
     }
     const MuscleGroup& group = model.groups[g];
     if (group.muscles.empty()) {
@@ -184,16 +200,6 @@ void compute_into(const Model& model, const State& pose, const PlotSpec& spec, c
               : quantity_value(state, curve.muscles[0], spec.quantity, plan.moment_coordinate);
     }
   }
-}
-
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (char ch : text) {
-    if (ch == '"') quoted += '"';
-    quoted += ch;
-  }
-  return quoted + "\"";
 }
 
 }  // namespace

@@ -20,7 +20,10 @@ struct PlotSpec {
   double from = 0.0, to = 0.0;           // SI (radians or metres), from < to
   int points = 100;                      // 2..kMaxPlotPoints, evenly spaced, both ends included
   std::string moment_coordinate;         // moment arms and moments about it; empty: coordinate
-  std::vector<std::string> muscles;      // one curve each
+  std::vector<std::string> muscles;      // one curve each, or with sum_muscles one in all
+  // The muscles as one summed curve, labelled "A + B + C": a group of the script's
+  // own choosing. Moments count every listed muscle, as Model:moment with a list does.
+  bool sum_muscles = false;
   // One summed curve each (for moments only the members in the group's named
   // direction count, as Model:moment and sweep() do), or with group_members one
   // curve per member (muscles already plotted are not repeated).

@@ -10,6 +10,7 @@
 #include <vtkNew.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkTable.h>
@@ -130,6 +131,25 @@ struct PlotChart::Impl {
   vtkPlot* cursor_plot = nullptr;
   std::optional<double> cursor_x;
   double y_min = 0.0, y_max = 1.0;  // of the curves, for the cursor's extent
+  PlotData data;                     // the curves shown, for placing the legend
+  LegendPlacement legend;
+
+  void place_legend(int width, int height) {
+    legend = reconsim::place_legend(data, estimate_legend_size(data, width, height));
+    int horizontal = vtkChartLegend::RIGHT;
+    if (legend.position == LegendPosition::TopLeft ||
+        legend.position == LegendPosition::BottomLeft) {
+      horizontal = vtkChartLegend::LEFT;
+    } else if (legend.position == LegendPosition::TopCenter ||
+               legend.position == LegendPosition::BottomCenter) {
+      horizontal = vtkChartLegend::CENTER;
+    }
+    const bool top = legend.position == LegendPosition::TopRight ||
+                     legend.position == LegendPosition::TopLeft ||
+                     legend.position == LegendPosition::TopCenter;
+    chart->GetLegend()->SetHorizontalAlignment(horizontal);
+    chart->GetLegend()->SetVerticalAlignment(top ? vtkChartLegend::TOP : vtkChartLegend::BOTTOM);
+  }
 
   void rebuild(const PlotData& data) {
     chart->ClearPlots();
@@ -222,6 +242,11 @@ void PlotChart::set_data(const PlotData& data) {
   if (!(d.y_min <= d.y_max)) d.y_min = 0.0, d.y_max = 1.0;
   if (d.y_min == d.y_max) d.y_min -= 0.5, d.y_max += 0.5;
 
+  d.data = data;
+  // The window's size now (the GUI's widget); a file's size is set by fit_legend.
+  const int* size = d.view->GetRenderWindow()->GetSize();
+  d.place_legend(size[0] > 0 ? size[0] : 800, size[1] > 0 ? size[1] : 600);
+
   d.chart->SetTitle(data.title);
   d.chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(data.x_label);
   d.chart->GetAxis(vtkAxis::LEFT)->SetTitle(data.y_label);
@@ -233,6 +258,14 @@ void PlotChart::set_cursor(std::optional<double> x) {
   impl_->cursor_x = x;
   impl_->update_cursor();
   impl_->chart->RecalculateBounds();
+}
+
+void PlotChart::fit_legend(int width, int height) {
+  impl_->place_legend(width, height);
+}
+
+const LegendPlacement& PlotChart::legend_placement() const {
+  return impl_->legend;
 }
 
 vtkContextView* PlotChart::view() {

@@ -116,18 +116,11 @@ void write_plots(const PlotData& data, const std::vector<PlotFileOptions>& files
     window->SetOffScreenRendering(1);
     window->SetMultiSamples(0);
     window->SetSize(file.width, file.height);
+    chart->fit_legend(file.width, file.height);
     if (extension == ".png") {
       write_png(window, file.path);
     } else if (extension == ".svg") {
-      const std::string temporary = temporary_path_for(file.path);
-      window->Render();
-      vtkNew<vtkSVGExporter> exporter;
-      configure_svg(exporter);
-      exporter->SetRenderWindow(window);
-      exporter->SetFileName(temporary.c_str());
-      exporter->SetTitle(data.title.c_str());
-      exporter->Write();
-      commit(temporary, file.path);
+      export_vectors<vtkSVGExporter>(window, file.path, data.title.c_str());
     } else {
       export_vectors<vtkPDFExporter>(window, file.path, data.title.c_str());
     }

@@ -2,7 +2,7 @@
 # CSV, and muscle quantities along a motion; no VTK, so the sanitizer build runs
 # them. test_plot_files (label "plot;rendering"): charts and files drawn
 # off-screen; the program starts a private Xvfb when DISPLAY is unset.
-add_executable(test_plot test_plot_data.cpp test_motion_series.cpp)
+add_executable(test_plot test_plot_data.cpp test_motion_series.cpp test_plot_legend.cpp)
 target_link_libraries(test_plot PRIVATE reconsim_plot reconsim_io GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_plot PRIVATE ${RECONSIM_TEST_DEFINES})
 target_include_directories(test_plot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
