@@ -60,9 +60,10 @@ class TemporaryFile {
     if (!fs::is_directory(folder, error)) {
       fail(target, "the folder '" + folder.string() + "' does not exist");
     }
-    // Hidden and named after the target, so a stray one (after a crash) says whose it was.
-    std::string pattern =
-        (folder / ("." + fs::path(target).filename().string() + ".tmp-XXXXXX")).string();
+    // Hidden and named after the target, so a stray one (after a crash) says whose it
+    // was; shortened so that a long target name still leaves room (NAME_MAX is 255).
+    const std::string name_part = fs::path(target).filename().string().substr(0, 200);
+    std::string pattern = (folder / ("." + name_part + ".tmp-XXXXXX")).string();
     std::vector<char> name(pattern.begin(), pattern.end());
     name.push_back('\0');
     fd_ = ::mkstemp(name.data());

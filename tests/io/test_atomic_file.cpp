@@ -139,6 +139,14 @@ TEST(AtomicFile, AWriterGivenTheNameFillsTheTarget) {
   EXPECT_EQ(names_in(dir), (std::set<std::string>{"movie.ogv"}));
 }
 
+TEST(AtomicFile, ALongNameStillFits) {
+  const fs::path dir = test::fresh_test_dir("atomic_file");
+  const std::string name(250, 'n');  // the temporary's suffix would pass NAME_MAX
+  write_file_atomically((dir / name).string(), "long");
+  EXPECT_EQ(read_text(dir / name), "long");
+  EXPECT_EQ(names_in(dir), (std::set<std::string>{name}));
+}
+
 TEST(AtomicFile, TheNewFileGetsTheReplacedFilesMode) {
   const fs::path dir = test::fresh_test_dir("atomic_file");
   write_text(dir / "script.lua", "old");
