@@ -4,6 +4,7 @@ find_package(CLI11 REQUIRED)
 add_library(reconsim_cli STATIC
   cli/ResourcePaths.cpp
   cli/InfoCommand.cpp
+  cli/PrintError.cpp
   cli/CheckCommand.cpp
   cli/ConvertCommand.cpp
   cli/EvalCommand.cpp

@@ -18,7 +18,8 @@ void add_render_command(CLI::App& app, int& status);
 void add_animate_command(CLI::App& app, int& status);
 void add_plugins_command(CLI::App& app, int& status);
 
-// Prints an error the way compilers do; used by every command.
+// Prints an error once, "reconsim: error: MESSAGE" (a reader's ParseError as the
+// compiler-style line it is); used by every command. See PrintError.cpp.
 void print_error(const std::exception& error);
 
 }  // namespace reconsim

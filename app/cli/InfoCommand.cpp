@@ -4,18 +4,8 @@
 #include "cli/ModelJson.h"
 #include "cli/ResourcePaths.h"
 #include "io/ModelReader.h"
-#include "io/ParseError.h"
 
 namespace reconsim {
-
-void print_error(const std::exception& error) {
-  // ParseError's text already reads "file:line:col: error: message".
-  if (dynamic_cast<const ParseError*>(&error)) {
-    std::cerr << error.what() << "\n";
-  } else {
-    std::cerr << "reconsim: error: " << error.what() << "\n";
-  }
-}
 
 void add_info_command(CLI::App& app, int& status) {
   auto* command = app.add_subcommand(

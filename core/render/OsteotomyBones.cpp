@@ -47,7 +47,9 @@ std::optional<SegmentBoneCut> cut_segment_bones(const Model& model, int segment,
     try {
       meshes.push_back(read_bone(path));
     } catch (const ParseError& error) {
-      throw std::invalid_argument("cannot cut bone " + bone + ": " + error.what());
+      // The reader's place and message, without its "error:" label: the printer adds one.
+      throw std::invalid_argument("cannot cut bone " + bone + ": " + error.where().to_string() +
+                                  ": " + error.message());
     }
   }
   SegmentFragments cut;
