@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "model/NameSuggestion.h"
 #include "render/PoseSequence.h"
 #include "render/Render.h"
 #include "render/Scene.h"
@@ -15,8 +16,9 @@ namespace {
 
 void validate_animation(const Model& model, const AnimationOptions& animation) {
   if (model.find_coordinate(animation.coordinate) < 0) {
-    throw std::invalid_argument("animation: the model has no coordinate '" + animation.coordinate +
-                                "'");
+    throw std::invalid_argument(
+        "animation: " +
+        unknown_name_message(model, ModelNameKind::Coordinate, animation.coordinate));
   }
   if (animation.frames < 2 || animation.frames > 100000) {
     throw std::invalid_argument("animation: " + std::to_string(animation.frames) +

@@ -3,6 +3,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "model/NameSuggestion.h"
+
 namespace reconsim::render {
 
 std::vector<HighlightEntry> parse_highlight(const Model& model,
@@ -25,7 +27,8 @@ std::vector<HighlightEntry> parse_highlight(const Model& model,
     }
     entry.muscle = model.find_muscle(muscle);
     if (entry.muscle < 0) {
-      throw std::invalid_argument("highlight: the model has no muscle '" + muscle + "'");
+      throw std::invalid_argument("highlight: " +
+                                  unknown_name_message(model, ModelNameKind::Muscle, muscle));
     }
     if (entry.point >= static_cast<int>(model.muscles[entry.muscle].points.size())) {
       throw std::invalid_argument("highlight '" + name + "': " + muscle + " has " +

@@ -49,7 +49,7 @@ TEST_F(BadInput, UnknownViewColorModeOrMuscle) {
   EXPECT_NE(render_with(options).find("unknown color mode 'speed'"), std::string::npos);
   options = small_options();
   options.highlight = {"SOLEUS"};
-  EXPECT_NE(render_with(options).find("no muscle 'SOLEUS'"), std::string::npos);
+  EXPECT_NE(render_with(options).find("unknown muscle 'SOLEUS' (did you mean 'SOL'?)"), std::string::npos);
   options = small_options();
   options.width = 9000;
   EXPECT_NE(render_with(options).find("out of range"), std::string::npos);
@@ -130,7 +130,7 @@ TEST_F(BadInput, BadAnimations) {
                                animation, (dir_ / "frames").string());
     });
   };
-  EXPECT_NE(animate().find("no coordinate 'elbow'"), std::string::npos);
+  EXPECT_NE(animate().find("unknown coordinate 'elbow'"), std::string::npos);
   animation.coordinate = "knee_angle";
   animation.frames = 1;
   EXPECT_NE(animate().find("frames"), std::string::npos);

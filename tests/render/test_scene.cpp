@@ -53,7 +53,7 @@ TEST(RenderOptions, UnknownNamesAndSizesAreRejectedClearly) {
     render::validate_options(options, &render_model());
     FAIL() << "no error";
   } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find("no muscle 'NOSUCH'"), std::string::npos);
+    EXPECT_NE(std::string(error.what()).find("unknown muscle 'NOSUCH'"), std::string::npos);
   }
   EXPECT_EQ(render::view_names().size(), 7u);
   EXPECT_EQ(render::color_mode_names().size(), 4u);
