@@ -36,4 +36,15 @@ inline std::filesystem::path fresh_test_dir(const std::string& prefix) {
   return dir;
 }
 
+// Whether a temporary file of write_file_atomically (io/AtomicFile.h) for `target`,
+// ".NAME.tmp-XXXXXX" beside it, was left behind.
+inline bool temporary_left_for(const std::filesystem::path& target) {
+  const std::string prefix = "." + target.filename().string().substr(0, 200) + ".tmp-";
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(target.parent_path(), error)) {
+    if (entry.path().filename().string().rfind(prefix, 0) == 0) return true;
+  }
+  return false;
+}
+
 }  // namespace reconsim::test

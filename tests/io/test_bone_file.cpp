@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/TestPaths.h"
 #include "io/BoneFile.h"
 #include "io/ParseError.h"
 
@@ -306,7 +307,7 @@ TEST_F(BoneFileOnDisk, WriteThenReadDetectsFormat) {
   EXPECT_EQ(read_bone_file(norm.string()), cube_mesh());
   EXPECT_EQ(read_text(ascii), written(parse_bone_file(kTetra, "t"), BoneFileFormat::Ascii1990));
   EXPECT_EQ(read_text(ascii), "4 2\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 1 2 3\n3 1 2 4\n");
-  EXPECT_FALSE(fs::exists(dir_ / "tetra.asc.tmp"));
+  EXPECT_FALSE(test::temporary_left_for(ascii));
 }
 
 TEST_F(BoneFileOnDisk, OverwriteReplacesTheFile) {
@@ -314,7 +315,7 @@ TEST_F(BoneFileOnDisk, OverwriteReplacesTheFile) {
   write_text(path, "old content");
   write_bone_file(cube_mesh(), BoneFileFormat::NormAscii, path.string());
   EXPECT_EQ(read_bone_file(path.string()), cube_mesh());
-  EXPECT_FALSE(fs::exists(dir_ / "bone.asc.tmp"));
+  EXPECT_FALSE(test::temporary_left_for(path));
 }
 
 TEST_F(BoneFileOnDisk, FailedWriteKeepsExistingFile) {
@@ -327,7 +328,7 @@ TEST_F(BoneFileOnDisk, FailedWriteKeepsExistingFile) {
   EXPECT_THROW(write_bone_file(bad, BoneFileFormat::NormAscii, path.string()),
                std::invalid_argument);
   EXPECT_EQ(read_text(path), kTetra);
-  EXPECT_FALSE(fs::exists(dir_ / "bone.asc.tmp"));
+  EXPECT_FALSE(test::temporary_left_for(path));
 
   // A directory that does not exist.
   EXPECT_THROW(write_bone_file(cube_mesh(), BoneFileFormat::NormAscii,

@@ -106,7 +106,8 @@ TEST_F(RoundTrip, SavingNeverReplacesExistingFilesUnlessAsked) {
   EXPECT_FALSE(fs::exists(directory_ / "m.msl"));
   save_model(model.model, directory_.string(), "m", /*overwrite=*/true);
   EXPECT_NE(read_text(joint_file), "user data");
-  EXPECT_FALSE(fs::exists(directory_ / "m.jnt.tmp"));
+  EXPECT_FALSE(test::temporary_left_for(directory_ / "m.jnt"));
+  EXPECT_FALSE(test::temporary_left_for(directory_ / "m.msl"));
 }
 
 }  // namespace

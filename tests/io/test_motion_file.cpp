@@ -150,7 +150,7 @@ TEST(MotionFile, TheWalkWrittenAndReadIsTheSameWalk) {
   const fs::path dir = test::fresh_test_dir("motion_file");
   const std::string path = (dir / "walk.sto").string();
   write_sto(walk, path);
-  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  EXPECT_FALSE(test::temporary_left_for(path));
   const Motion back = read_motion(path);
   expect_bit_equal(back, walk);
   // Written twice, the same bytes.
