@@ -4,6 +4,7 @@
 // installed, finds the labels), the CSV is plot_csv's text, a failed write leaves
 // an existing file as it was, and the chart reuses its plots for a same-shaped update.
 #include <gtest/gtest.h>
+#include <vtkChartLegend.h>
 #include <vtkChartXY.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
@@ -226,6 +227,30 @@ TEST(PlotChart, ReusesItsPlotsForTheSameShapeAndStylesSnapshots) {
   EXPECT_EQ(std::string(live, live + 3), std::string(again, again + 3));
   EXPECT_NE(chart.chart()->GetPlot(3)->GetPen()->GetLineType(),
             chart.chart()->GetPlot(2)->GetPen()->GetLineType());
+}
+
+TEST(PlotChart, PutsItsLegendWhereTheCurvesAreNot) {
+  // A curve rising to the top right corner, where the legend goes by default.
+  PlotData data;
+  PlotCurve rising;
+  rising.label = "rising";
+  for (int i = 0; i <= 40; ++i) {
+    rising.x.push_back(i);
+    rising.y.push_back(i * 0.5);
+  }
+  data.curves = {rising};
+  render::PlotChart chart;
+  chart.set_data(data);
+  chart.fit_legend(800, 600);
+  EXPECT_EQ(chart.legend_placement().position, LegendPosition::TopLeft);
+  EXPECT_EQ(chart.legend_placement().covered, 0);
+  EXPECT_EQ(chart.chart()->GetLegend()->GetHorizontalAlignment(), vtkChartLegend::LEFT);
+  EXPECT_EQ(chart.chart()->GetLegend()->GetVerticalAlignment(), vtkChartLegend::TOP);
+  // Falling instead: the top right is free again, and the legend goes back there.
+  for (double& y : data.curves[0].y) y = 20.0 - y;
+  chart.set_data(data);
+  EXPECT_EQ(chart.legend_placement().position, LegendPosition::TopRight);
+  EXPECT_EQ(chart.chart()->GetLegend()->GetHorizontalAlignment(), vtkChartLegend::RIGHT);
 }
 
 }  // namespace
