@@ -5,6 +5,7 @@ add_library(reconsim_cli STATIC
   cli/ResourcePaths.cpp
   cli/CommandLine.cpp
   cli/InfoCommand.cpp
+  cli/PrintError.cpp
   cli/CheckCommand.cpp
   cli/ConvertCommand.cpp
   cli/EvalCommand.cpp

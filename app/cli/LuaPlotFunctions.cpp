@@ -13,6 +13,7 @@
 
 #include "cli/LuaRenderFunctions.h"
 #include "cli/ModelArguments.h"
+#include "model/NameSuggestion.h"
 #include "plot/PlotData.h"
 #include "render/PlotFiles.h"
 #include "script/CoordinateDirection.h"
@@ -25,7 +26,7 @@ namespace {
 // The keys of rs.plot_data: what the curves are. rs.plot takes them and its files'.
 const std::vector<std::string> kSpecKeys = {"model",   "quantity",         "coordinate", "from",
                                             "to",      "points",           "muscles",    "groups",
-                                            "members", "moment_coordinate"};
+                                            "members", "moment_coordinate", "sum"};
 
 std::string quantity_names() {
   std::string names;
@@ -53,8 +54,9 @@ PlotData compute_from_arguments(const char* function, const LuaArgumentTable& ar
   spec.coordinate = args.string("coordinate", "");
   const int c = model.find_coordinate(spec.coordinate);
   if (c < 0) {
-    throw std::invalid_argument(std::string(function) + ": unknown coordinate '" + spec.coordinate +
-                                "'");
+    throw std::invalid_argument(std::string(function) + ": " +
+                                unknown_name_message(model, ModelNameKind::Coordinate,
+                                                     spec.coordinate));
   }
   const Coordinate& coordinate = model.coordinates[c];
   // The coordinate's own range unless the script gives one (degrees or metres).
@@ -70,9 +72,15 @@ PlotData compute_from_arguments(const char* function, const LuaArgumentTable& ar
   spec.muscles = args.strings("muscles");
   spec.groups = args.strings("groups");
   spec.group_members = args.boolean("members", false);
+  spec.sum_muscles = args.boolean("sum", false);  // muscles = {...} as one summed curve
   if (spec.muscles.empty() && spec.groups.empty()) {
     throw std::invalid_argument(std::string(function) +
                                 ": needs muscles = {...} or groups = {...}");
+  }
+  if (spec.sum_muscles && spec.muscles.empty()) {
+    throw std::invalid_argument(std::string(function) +
+                                ": sum = true adds up muscles = {...} (a group's curve is its "
+                                "sum already)");
   }
   try {
     return compute_plot(model, *view.pose, spec);

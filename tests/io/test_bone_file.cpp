@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/TestPaths.h"
 #include "io/BoneFile.h"
 #include "io/ParseError.h"
 
@@ -306,7 +307,7 @@ TEST_F(BoneFileOnDisk, WriteThenReadDetectsFormat) {
   EXPECT_EQ(read_bone_file(norm.string()), cube_mesh());
   EXPECT_EQ(read_text(ascii), written(parse_bone_file(kTetra, "t"), BoneFileFormat::Ascii1990));
   EXPECT_EQ(read_text(ascii), "4 2\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 1 2 3\n3 1 2 4\n");
-  EXPECT_FALSE(fs::exists(dir_ / "tetra.asc.tmp"));
+  EXPECT_FALSE(test::temporary_left_for(ascii));
 }
 
 TEST_F(BoneFileOnDisk, OverwriteReplacesTheFile) {
@@ -314,19 +315,12 @@ TEST_F(BoneFileOnDisk, OverwriteReplacesTheFile) {
   write_text(path, "old content");
   write_bone_file(cube_mesh(), BoneFileFormat::NormAscii, path.string());
   EXPECT_EQ(read_bone_file(path.string()), cube_mesh());
-  EXPECT_FALSE(fs::exists(dir_ / "bone.asc.tmp"));
+  EXPECT_FALSE(test::temporary_left_for(path));
 }
 
 TEST_F(BoneFileOnDisk, FailedWriteKeepsExistingFile) {
   const fs::path path = dir_ / "bone.asc";
   write_text(path, kTetra);
-
-  // The temporary file cannot be created (a directory is in the way).
-  fs::create_directory(dir_ / "bone.asc.tmp");
-  EXPECT_THROW(write_bone_file(cube_mesh(), BoneFileFormat::NormAscii, path.string()),
-               std::runtime_error);
-  EXPECT_EQ(read_text(path), kTetra);
-  fs::remove(dir_ / "bone.asc.tmp");
 
   // An invalid mesh fails before anything is written.
   BoneMesh bad = cube_mesh();
@@ -334,7 +328,7 @@ TEST_F(BoneFileOnDisk, FailedWriteKeepsExistingFile) {
   EXPECT_THROW(write_bone_file(bad, BoneFileFormat::NormAscii, path.string()),
                std::invalid_argument);
   EXPECT_EQ(read_text(path), kTetra);
-  EXPECT_FALSE(fs::exists(dir_ / "bone.asc.tmp"));
+  EXPECT_FALSE(test::temporary_left_for(path));
 
   // A directory that does not exist.
   EXPECT_THROW(write_bone_file(cube_mesh(), BoneFileFormat::NormAscii,
@@ -351,7 +345,17 @@ TEST_F(BoneFileOnDisk, FailedRenameLeavesNoTemporary) {
   EXPECT_THROW(write_bone_file(cube_mesh(), BoneFileFormat::NormAscii, target.string()),
                std::runtime_error);
   EXPECT_EQ(read_text(target / "keep.txt"), "keep");
-  EXPECT_FALSE(fs::exists(dir_ / "target.tmp"));
+  for (const auto& entry : fs::directory_iterator(dir_)) {
+    EXPECT_EQ(entry.path().filename(), "target") << "left behind: " << entry.path();
+  }
+}
+
+TEST_F(BoneFileOnDisk, AUsersDotTmpFileIsNeverTouched) {
+  const fs::path path = dir_ / "bone.asc";
+  write_text(dir_ / "bone.asc.tmp", "mine");
+  write_bone_file(cube_mesh(), BoneFileFormat::NormAscii, path.string());
+  EXPECT_EQ(read_bone_file(path.string()), cube_mesh());
+  EXPECT_EQ(read_text(dir_ / "bone.asc.tmp"), "mine");
 }
 
 TEST_F(BoneFileOnDisk, ReadErrorsNameTheFile) {
