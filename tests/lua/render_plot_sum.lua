@@ -5,7 +5,7 @@ local rs = require("reconsim")
 local m = rs.load_default()
 m:set("knee_angle", -20)
 
-local spec = {model = m, coord = "ankle_angle", from = -20, to = 30, points = 26,
+local spec = {model = m, coordinate = "ankle_angle", from = -20, to = 30, points = 26,
               muscles = {"SOL", "MEDGAS", "LATGAS"}}
 local each = rs.plot_data(spec)
 spec.sum = true
@@ -22,13 +22,13 @@ for i = 1, #summed.curves[1].y do
 end
 
 -- The same as Model:moment with the list, at each point.
-local at = rs.plot_data{model = m, coord = "ankle_angle", from = 10, to = 11, points = 2,
+local at = rs.plot_data{model = m, coordinate = "ankle_angle", from = 10, to = 11, points = 2,
                         muscles = {"SOL", "MEDGAS", "LATGAS"}, sum = true}
 m:set("ankle_angle", 10)
 local moment = m:moment("ankle_angle", {"SOL", "MEDGAS", "LATGAS"})
 assert(math.abs(at.curves[1].y[1] - moment) <= 1e-9 * math.max(1, math.abs(moment)),
        string.format("%.17g vs Model:moment %.17g", at.curves[1].y[1], moment))
 
-local ok, err = pcall(rs.plot_data, {model = m, coord = "ankle_angle", groups = {"ankle_pf"},
+local ok, err = pcall(rs.plot_data, {model = m, coordinate = "ankle_angle", groups = {"ankle_pf"},
                                      sum = true})
 assert(not ok and tostring(err):find("sum = true adds up muscles", 1, true), tostring(err))
