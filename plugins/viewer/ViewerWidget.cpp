@@ -164,6 +164,7 @@ ViewerWidget::~ViewerWidget() {
   handle_->RemoveAllObservers();
   handle_->SetEnabled(0);
   if (scene_) window_->RemoveRenderer(scene_->renderer());
+  showEmpty(false);
 }
 
 void ViewerWidget::onModelChanged(const sdk::ModelChange& change) {
@@ -189,9 +190,11 @@ void ViewerWidget::rebuildScene() {
   coordinates_->rebuild();
   rebuildGroupMenu();
   if (!session_->hasModel()) {
+    showEmpty(true);
     render();
     return;
   }
+  showEmpty(false);
   options_.highlight.clear();
   try {
     scene_ = std::make_unique<render::ModelScene>(session_->model(),
@@ -208,6 +211,21 @@ void ViewerWidget::rebuildScene() {
   applyVisibility();
   scene_->set_view(render::parse_view(viewBox_->currentText().toStdString()));
   applySelection();
+}
+
+void ViewerWidget::showEmpty(bool empty) {
+  // A render window without a renderer does not clear: it would keep showing the
+  // last frame, i.e. the model just closed. The empty renderer paints it over.
+  if (empty && !window_->HasRenderer(empty_)) {
+    empty_->SetBackground(0.13, 0.15, 0.19);  // the scenes' lower background colour
+    window_->AddRenderer(empty_);
+  } else if (!empty && window_->HasRenderer(empty_)) {
+    window_->RemoveRenderer(empty_);
+  }
+}
+
+bool ViewerWidget::showsModel() const {
+  return scene_ != nullptr;
 }
 
 void ViewerWidget::refresh() {

@@ -29,6 +29,7 @@ class vtkGenericOpenGLRenderWindow;
 class vtkHandleWidget;
 class vtkObject;
 class vtkPointHandleRepresentation3D;
+class vtkRenderer;
 
 namespace reconsim::render {
 class ModelScene;
@@ -51,6 +52,8 @@ class ViewerWidget : public QWidget {
 
   CoordinatePanel* coordinates() const { return coordinates_; }
   QVTKOpenGLNativeWidget* view() const { return view_; }
+  // Whether a model is drawn (false with every document closed: the view is blank).
+  Q_INVOKABLE bool showsModel() const;
   // What the view shows now (rendered afresh).
   Q_INVOKABLE QImage grabFrame();
   bool saveScreenshot(const QString& png);
@@ -78,6 +81,7 @@ class ViewerWidget : public QWidget {
  private:
   void onModelChanged(const sdk::ModelChange& change);
   void rebuildScene();
+  void showEmpty(bool empty);  // the blank renderer in the window, or not
   void refresh();  // scene update and render for the session's pose
   void applySelection();
   void applyVisibility();
@@ -98,6 +102,7 @@ class ViewerWidget : public QWidget {
   QVTKOpenGLNativeWidget* view_;
   vtkNew<vtkGenericOpenGLRenderWindow> window_;
   std::unique_ptr<render::ModelScene> scene_;
+  vtkNew<vtkRenderer> empty_;  // drawn when there is no model
   render::RenderOptions options_;
   CoordinatePanel* coordinates_;
   QComboBox* viewBox_;
