@@ -156,7 +156,7 @@ int runGui(int argc, char** argv) {
       std::cerr << window.lastError().toStdString() << "\n";
     }
   }
-  window.show();
+  window.showAsAtStart();
   if (!quitAfterFrame) {
     QTimer::singleShot(0, &window, [&] { window.offerRecovery(options.recovery); });
   }

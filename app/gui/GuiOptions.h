@@ -19,6 +19,9 @@ struct GuiOptions {
   // Print the time from process start to the first rendered frame, then quit.
   bool benchmarkStartup = false;
   QString screenshot;  // save the window to this PNG after the first frame, then quit
+  // Where the window's layout and the recent files are kept: an INI file, or
+  // (empty) the application's QSettings. Tests give their own, to start fresh.
+  QString settingsFile;
 };
 
 }  // namespace reconsim::gui

@@ -18,6 +18,7 @@ set(_gui_test_definitions
   RECONSIM_BUILD_PLUGIN_DIR="${RECONSIM_PLUGIN_OUTPUT_DIR}"
   RECONSIM_TEST_MODEL="${RECONSIM_SHARE_DIR}/models/lower_limb_1990"
   RECONSIM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  RECONSIM_DOCS_IMAGES_DIR="${CMAKE_BINARY_DIR}/docs-images"
   RECONSIM_WRONG_API_PLUGIN="$<TARGET_FILE:reconsim_test_plugin_wrong_api>"
   RECONSIM_THROWING_PLUGIN="$<TARGET_FILE:reconsim_test_plugin_throwing>")
 
@@ -40,6 +41,11 @@ reconsim_gui_test(test_gui_host HostTest.cpp
   jointFileKeysMoveCoordinate opensimModelOpensAndSavesAsOpenSim luaConsoleSeesCurrentModel
   twoModelsKeepSeparateUndoStacks closingModifiedModelAsks exportsProcedureAndImage layoutIsRestored
   failingSaveKeepsOriginal killedHostOffersEditBack)
+reconsim_gui_test(test_gui_layout LayoutTest.cpp
+  firstStartFillsScreenAroundViewer savedLayoutIsRestored resetLayoutRestoresDefault
+  closedModelIsNotDrawn)
+add_dependencies(test_gui_layout reconsim_joint_editor reconsim_muscle_editor reconsim_plot_maker
+                 reconsim_osteotomy reconsim_motion_player)
 reconsim_gui_test(test_gui_plugins PluginTest.cpp
   wrongApiAndCorruptAreRefused duplicateIdIsRefused exceptionsFromToolsAreReported)
 

@@ -4,6 +4,8 @@
 // one test function per process: `test_gui_host kneeSliderMovesKnee`.
 #pragma once
 
+#include <QDir>
+#include <QImage>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cstdlib>
@@ -20,6 +22,18 @@ namespace reconsim::gui::testing {
 inline QTemporaryDir& scratch() {
   static QTemporaryDir dir;
   return dir;
+}
+
+// The README's pictures (docs/images/NAME) as the tests make them: in
+// $RECONSIM_DOCS_IMAGES when set (RECONSIM_DOCS_IMAGES=docs/images to refresh
+// the README's), otherwise in the build tree's docs-images folder, so that every
+// run makes them afresh and they can be looked at.
+inline bool saveDocsImage(const QImage& image, const QString& name) {
+  const QByteArray env = qgetenv("RECONSIM_DOCS_IMAGES");
+  const QString folder =
+      env.isEmpty() ? QStringLiteral(RECONSIM_DOCS_IMAGES_DIR) : QString::fromLocal8Bit(env);
+  if (!QDir().mkpath(folder)) return false;
+  return !image.isNull() && image.save(folder + QLatin1Char('/') + name, "PNG");
 }
 
 // The tools come from the build's plugin folder (the test programs do not sit

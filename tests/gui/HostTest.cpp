@@ -3,6 +3,7 @@
 #include <signal.h>
 
 #include <QAbstractButton>
+#include <QAction>
 #include <QDockWidget>
 #include <QFile>
 #include <QMessageBox>
@@ -318,9 +319,11 @@ class HostTest : public QObject {
   }
 
   void layoutIsRestored() {
+    // The application's own settings (in the test's XDG_CONFIG_HOME); LayoutTest
+    // has the details.
     auto* table = window_->findChild<QDockWidget*>(QStringLiteral("tool.moment_table"));
-    QVERIFY(table && table->isVisible());
-    table->hide();
+    QVERIFY(table && table->toggleViewAction()->isChecked());
+    table->close();
     window_->resize(1000, 700);
     QVERIFY(window_->close());  // saves the layout (QSettings)
     window_ = std::make_unique<MainWindow>(GuiOptions{}, plugins_);
@@ -328,8 +331,14 @@ class HostTest : public QObject {
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
     QCOMPARE(window_->size(), QSize(1000, 700));
-    QVERIFY(!window_->findChild<QDockWidget*>(QStringLiteral("tool.moment_table"))->isVisible());
-    QVERIFY(window_->findChild<QDockWidget*>(QStringLiteral("tool.viewer"))->isVisible());
+    QVERIFY(window_->layoutRestored());
+    QVERIFY(!window_->findChild<QDockWidget*>(QStringLiteral("tool.moment_table"))
+                 ->toggleViewAction()
+                 ->isChecked());
+    QVERIFY(window_->findChild<QDockWidget*>(QStringLiteral("dock.models"))
+                ->toggleViewAction()
+                ->isChecked());
+    QCOMPARE(window_->centralWidget(), viewer());
   }
 
   void failingSaveKeepsOriginal() {

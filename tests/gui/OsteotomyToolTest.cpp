@@ -595,8 +595,9 @@ class OsteotomyToolTest : public QObject {
   }
 
   // The tool with a varus cut of the proximal femur in its 3D view, for the README
-  // (RECONSIM_OSTEOTOMY_SCREENSHOT=file.png saves the window there).
+  // (docs/images/osteotomy-tool.png, saved by saveDocsImage).
   void screenshotOfTheTool() {
+    window_->resize(1600, 1000);
     chooseSegment(QStringLiteral("femur"));
     typeTriple(QStringLiteral("plane.point"), 0, -120, 0);
     typeTriple(QStringLiteral("plane.normal"), 0, 1, 0);
@@ -610,9 +611,7 @@ class OsteotomyToolTest : public QObject {
     QVERIFY(std::isfinite(panel("momentAfter")));
     QTest::qWait(300);
     const QImage image = window_->grab().toImage();
-    QVERIFY(!image.isNull());
-    const QByteArray path = qgetenv("RECONSIM_OSTEOTOMY_SCREENSHOT");
-    if (!path.isEmpty()) QVERIFY(image.save(QString::fromLocal8Bit(path)));
+    QVERIFY(testing::saveDocsImage(image, QStringLiteral("osteotomy-tool.png")));
   }
 };
 

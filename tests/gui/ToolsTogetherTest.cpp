@@ -178,12 +178,29 @@ class ToolsTogetherTest : public QObject {
   }
 
   // The three tools of section 3.3 at work on the default model, as the README
-  // shows them (RECONSIM_SCREENSHOT=file.png saves the window there): the knee's
+  // shows them (docs/images/three-tools.png, saved by saveDocsImage): the knee's
   // tx spline in the joint editor, RF's path in the muscle editor, and the
   // plantarflexion and dorsiflexion moments before and after a 1 cm Achilles
-  // tendon lengthening in the plot maker (Figure 4.23's comparison).
+  // tendon lengthening in the plot maker (Figure 4.23's comparison). The tools
+  // open as tabs beside the viewer; to see three at once the test takes two of
+  // them out to the left, as a user drags them.
   void threeToolsOnTheDefaultModel() {
     window_->resize(1600, 1000);
+    auto dock = [this](const char* id) {
+      return window_->findChild<QDockWidget*>(QStringLiteral("tool.") + id);
+    };
+    QDockWidget* jointDock = dock("joint_editor");
+    QDockWidget* muscleDock = dock("muscle_editor");
+    QVERIFY(jointDock && muscleDock && dock("plot_maker"));
+    for (QDockWidget* d : {jointDock, muscleDock}) {
+      window_->removeDockWidget(d);
+      window_->addDockWidget(Qt::LeftDockWidgetArea, d, Qt::Vertical);
+      d->show();
+    }
+    dock("plot_maker")->raise();
+    window_->resizeDocks({jointDock}, {430}, Qt::Horizontal);
+    window_->resizeDocks({jointDock, muscleDock}, {420, 520}, Qt::Vertical);
+    QTest::qWait(100);
     bool shown = false;
     QMetaObject::invokeMethod(jointEditor(), "showFunction", Q_RETURN_ARG(bool, shown),
                               Q_ARG(int, kTx), Q_ARG(int, 0));
@@ -253,10 +270,7 @@ class ToolsTogetherTest : public QObject {
       QVERIFY2(dock && dock->isVisible() && !dock->visibleRegion().isEmpty(), id);
     }
     QTest::qWait(300);
-    const QImage image = window_->grab().toImage();
-    QVERIFY(!image.isNull());
-    const QByteArray path = qgetenv("RECONSIM_SCREENSHOT");
-    if (!path.isEmpty()) QVERIFY(image.save(QString::fromLocal8Bit(path)));
+    QVERIFY(testing::saveDocsImage(window_->grab().toImage(), QStringLiteral("three-tools.png")));
   }
 };
 

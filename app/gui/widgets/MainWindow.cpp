@@ -10,12 +10,14 @@
 #include <QMdiSubWindow>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QUndoGroup>
 #include <QUndoView>
+#include <algorithm>
 
 #include "gui/logic/ActiveSession.h"
 #include "gui/logic/DocumentSession.h"
@@ -34,6 +36,9 @@ namespace reconsim::gui {
 
 namespace {
 constexpr int kMaxRecentFiles = 8;
+// Saved with the layout: a layout saved by a version with other docks is not
+// restored (2: the viewer became the central widget).
+constexpr int kLayoutVersion = 2;
 const char* const kRecentKey = "recentFiles";
 }  // namespace
 
@@ -50,14 +55,14 @@ MainWindow::MainWindow(const GuiOptions& options, PluginRegistry& plugins, QWidg
       autosaveTimer_(new QTimer(this)) {
   setObjectName(QStringLiteral("mainWindow"));
   setWindowTitle(tr("ReconSim"));
+  setDockOptions(dockOptions() | QMainWindow::GroupedDragging);
+  // The tools' tabs run down the window's right edge: seven names fit there
+  // whole, where tabs across a 560 pixel wide dock are cut short.
+  setTabPosition(Qt::RightDockWidgetArea, QTabWidget::East);
   mdi_->setObjectName(QStringLiteral("documents"));
   mdi_->setViewMode(QMdiArea::TabbedView);
   mdi_->setTabsClosable(true);
   mdi_->setDocumentMode(true);
-  setCentralWidget(mdi_);
-  // The right dock (the viewer, by default) runs the full height of the window.
-  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
-  setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
   connect(mdi_, &QMdiArea::subWindowActivated, this, [this](QMdiSubWindow* window) {
     if (!window) return;
     const DocumentSession* d = windows_.key(window, nullptr);
@@ -73,25 +78,37 @@ MainWindow::MainWindow(const GuiOptions& options, PluginRegistry& plugins, QWidg
   connect(&ProblemLog::instance(), &ProblemLog::reported, this,
           [this](const QString& line) { statusBar()->showMessage(line, 10000); });
 
-  auto* undoDock = new QDockWidget(tr("Undo history"), this);
-  undoDock->setObjectName(QStringLiteral("dock.undoHistory"));
-  undoDock->setWidget(new QUndoView(undoGroup_, undoDock));
-  addDockWidget(Qt::LeftDockWidgetArea, undoDock);
-  undoDock->hide();
+  undoDock_ = new QDockWidget(tr("Undo history"), this);
+  undoDock_->setObjectName(QStringLiteral("dock.undoHistory"));
+  undoDock_->setWidget(new QUndoView(undoGroup_, undoDock_));
 
-  auto* consoleDock = new QDockWidget(tr("Lua console"), this);
-  consoleDock->setObjectName(QStringLiteral("dock.luaConsole"));
-  consoleDock->setWidget(new LuaConsole(workspace_, consoleDock));
-  addDockWidget(Qt::BottomDockWidgetArea, consoleDock);
-  consoleDock->hide();
+  consoleDock_ = new QDockWidget(tr("Lua console"), this);
+  consoleDock_->setObjectName(QStringLiteral("dock.luaConsole"));
+  consoleDock_->setWidget(new LuaConsole(workspace_, consoleDock_));
+  addDockWidget(Qt::BottomDockWidgetArea, undoDock_);
+  addDockWidget(Qt::BottomDockWidgetArea, consoleDock_);
+  undoDock_->hide();
+  consoleDock_->hide();
 
   buildMenus();
-  QAction* history = undoDock->toggleViewAction();
+  QAction* history = undoDock_->toggleViewAction();
   history->setText(tr("Undo &history"));
   editMenu_->addSeparator();
   editMenu_->addAction(history);
-  scriptsMenu_->addAction(consoleDock->toggleViewAction());
+  scriptsMenu_->addAction(consoleDock_->toggleViewAction());
   loadTools();
+  // The viewer is the window's middle; without it, the model browsers are.
+  if (QWidget* viewer = toolWidgets_.value(mainViewTool())) {
+    setCentralWidget(viewer);
+    modelsDock_ = new QDockWidget(tr("Models"), this);
+    modelsDock_->setObjectName(QStringLiteral("dock.models"));
+    modelsDock_->setWidget(mdi_);
+    addDockWidget(Qt::RightDockWidgetArea, modelsDock_);
+    tabbedDocks_.prepend(modelsDock_);
+    toolsMenu_->insertAction(toolsMenu_->actions().value(0), modelsDock_->toggleViewAction());
+  } else {
+    setCentralWidget(mdi_);
+  }
 
   const int seconds = options_.autosaveSeconds > 0 ? options_.autosaveSeconds
                                                    : RecoveryStore::defaultIntervalSeconds();
@@ -99,23 +116,86 @@ MainWindow::MainWindow(const GuiOptions& options, PluginRegistry& plugins, QWidg
   connect(autosaveTimer_, &QTimer::timeout, this, &MainWindow::autosaveNow);
   autosaveTimer_->start();
 
-  QSettings settings;
-  resize(1280, 800);
-  if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray()) ||
-      !restoreState(settings.value(QStringLiteral("window/state")).toByteArray())) {
-    // The first start: the viewer (if any) takes most of the window.
-    QList<QDockWidget*> right, bottom;
-    for (QDockWidget* dock : findChildren<QDockWidget*>()) {
-      const Qt::DockWidgetArea area = dockWidgetArea(dock);
-      if (area == Qt::RightDockWidgetArea) right += dock;
-      if (area == Qt::BottomDockWidgetArea) bottom += dock;
-    }
-    if (!right.isEmpty())
-      resizeDocks(right, QVector<int>(right.size(), 860).toList(), Qt::Horizontal);
-    if (!bottom.isEmpty())
-      resizeDocks(bottom, QVector<int>(bottom.size(), 180).toList(), Qt::Vertical);
+  layoutRestored_ = restoreLayout();
+  if (!layoutRestored_) {
+    fillScreen();
+    applyDefaultLayout();
   }
   statusBar()->showMessage(tr("%1 tool(s) loaded").arg(plugins_.loadedCount()), 5000);
+}
+
+const QString& MainWindow::mainViewTool() {
+  static const QString id = QStringLiteral("viewer");
+  return id;
+}
+
+std::unique_ptr<QSettings> MainWindow::settings() const {
+  if (options_.settingsFile.isEmpty()) return std::make_unique<QSettings>();
+  return std::make_unique<QSettings>(options_.settingsFile, QSettings::IniFormat);
+}
+
+void MainWindow::fillScreen() {
+  QScreen* screen = this->screen() ? this->screen() : QGuiApplication::primaryScreen();
+  if (screen) setGeometry(screen->availableGeometry());
+}
+
+void MainWindow::applyDefaultLayout() {
+  // Taken out and put back: addDockWidget does not move a dock that is already
+  // in a tab group or floating.
+  for (QDockWidget* dock : findChildren<QDockWidget*>()) {
+    dock->setFloating(false);
+    removeDockWidget(dock);
+  }
+  QDockWidget* first = nullptr;
+  for (QDockWidget* dock : tabbedDocks_) {
+    addDockWidget(Qt::RightDockWidgetArea, dock);
+    if (first) tabifyDockWidget(first, dock);
+    else first = dock;
+    dock->show();
+  }
+  // Opened from the Edit and Scripts menus, below the viewer.
+  for (QDockWidget* dock : {undoDock_, consoleDock_}) {
+    addDockWidget(Qt::BottomDockWidgetArea, dock);
+    dock->hide();
+  }
+  if (!first) return;
+  first->raise();
+  // Room for a tool's forms and plots; the viewer keeps the rest (two thirds of
+  // a 1600 pixel wide screen). The same on every wide screen, so that the README's
+  // 1600x1000 picture is what such a screen shows.
+  const int toolWidth = std::min(560, width() * 40 / 100);
+  resizeDocks({first}, {toolWidth}, Qt::Horizontal);
+}
+
+bool MainWindow::restoreLayout() {
+  const auto s = settings();
+  const QByteArray geometry = s->value(QStringLiteral("window/geometry")).toByteArray();
+  const QByteArray state = s->value(QStringLiteral("window/state")).toByteArray();
+  if (geometry.isEmpty() || !restoreGeometry(geometry)) return false;
+  // A state saved by an older layout (another version) is not used.
+  if (!restoreState(state, kLayoutVersion)) {
+    applyDefaultLayout();
+  }
+  return true;
+}
+
+void MainWindow::saveLayout() {
+  const auto s = settings();
+  s->setValue(QStringLiteral("window/geometry"), saveGeometry());
+  s->setValue(QStringLiteral("window/state"), saveState(kLayoutVersion));
+}
+
+void MainWindow::resetLayout() {
+  if (!isMaximized()) fillScreen();
+  applyDefaultLayout();
+}
+
+void MainWindow::showAsAtStart() {
+  if (layoutRestored_) {
+    show();
+  } else {
+    showMaximized();
+  }
 }
 
 MainWindow::~MainWindow() {
@@ -142,12 +222,13 @@ void MainWindow::buildMenus() {
   file->addAction(tr("Export &procedure as Lua..."), this, &MainWindow::exportProcedure);
   file->addAction(tr("Export &image..."), this, &MainWindow::exportImage);
   file->addSeparator();
-  file->addAction(
+  QAction* close = file->addAction(
       tr("&Close model"), this,
       [this] {
         if (workspace_->current()) closeDocument(workspace_->current());
       },
       QKeySequence::Close);
+  close->setObjectName(QStringLiteral("action.closeModel"));
   file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
@@ -171,6 +252,9 @@ void MainWindow::buildMenus() {
   window->addAction(tr("Models side by side"), this, &MainWindow::showDocumentsSideBySide);
   window->addAction(tr("Models as tabs"), this,
                     [this] { mdi_->setViewMode(QMdiArea::TabbedView); });
+  window->addSeparator();
+  QAction* reset = window->addAction(tr("&Reset layout"), this, &MainWindow::resetLayout);
+  reset->setObjectName(QStringLiteral("action.resetLayout"));
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&Plugins..."), this, &MainWindow::showPlugins);
@@ -181,22 +265,23 @@ void MainWindow::loadTools() {
   for (const PluginRecord& record : plugins_.plugins()) {
     if (!record.loaded) continue;
     QWidget* widget = nullptr;
-    int area = Qt::RightDockWidgetArea;
-    const bool ok = guarded(record.name, [&] {
-      widget = record.tool->createToolWidget(session_, nullptr);
-      area = record.tool->preferredDockArea();
-    });
+    const bool ok =
+        guarded(record.name, [&] { widget = record.tool->createToolWidget(session_, nullptr); });
     if (!ok || !widget) {
       if (ok) ProblemLog::instance().report(record.name, tr("made no tool window"));
       continue;
     }
-    auto* dock = new QDockWidget(record.name, this);
-    dock->setObjectName(QStringLiteral("tool.") + record.id);
-    dock->setWidget(widget);
-    const auto dockArea = static_cast<Qt::DockWidgetArea>(area);
-    addDockWidget(dockArea == Qt::NoDockWidgetArea ? Qt::RightDockWidgetArea : dockArea, dock);
-    toolsMenu_->addAction(dock->toggleViewAction());
     toolWidgets_.insert(record.id, widget);
+    if (record.id != mainViewTool()) {
+      // Every tool goes to the shared tab area (applyDefaultLayout); the user may
+      // move it, and the saved layout keeps that.
+      auto* dock = new QDockWidget(record.name, this);
+      dock->setObjectName(QStringLiteral("tool.") + record.id);
+      dock->setWidget(widget);
+      addDockWidget(Qt::RightDockWidgetArea, dock);
+      toolsMenu_->addAction(dock->toggleViewAction());
+      tabbedDocks_ += dock;
+    }
     // A tool that draws says so with a frameRendered() signal (by name, so the
     // SDK needs no such method); the first one is the start-up's end.
     if (widget->metaObject()->indexOfSignal("frameRendered()") >= 0) {
@@ -378,18 +463,18 @@ void MainWindow::reportError(const QString& message) {
 }
 
 void MainWindow::addRecentFile(const QString& path) {
-  QSettings settings;
-  QStringList files = settings.value(kRecentKey).toStringList();
+  const auto s = settings();
+  QStringList files = s->value(kRecentKey).toStringList();
   files.removeAll(path);
   files.prepend(path);
   while (files.size() > kMaxRecentFiles) files.removeLast();
-  settings.setValue(kRecentKey, files);
+  s->setValue(kRecentKey, files);
   rebuildRecentMenu();
 }
 
 void MainWindow::rebuildRecentMenu() {
   recentMenu_->clear();
-  const QStringList files = QSettings().value(kRecentKey).toStringList();
+  const QStringList files = settings()->value(kRecentKey).toStringList();
   for (const QString& f : files) {
     recentMenu_->addAction(f, this, [this, f] { openModel(f); });
   }
@@ -407,9 +492,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
       return;
     }
   }
-  QSettings settings;
-  settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
-  settings.setValue(QStringLiteral("window/state"), saveState());
+  saveLayout();
   event->accept();
 }
 

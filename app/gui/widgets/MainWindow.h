@@ -1,19 +1,28 @@
-// The host's main window: the open models (one subwindow each, with its model
-// browser), the tool docks, menus, settings, autosave and crash recovery.
+// The host's main window: the model viewer in the middle, the open models (one
+// tab each, with its model browser) and the other tools in one tabbed dock area
+// beside it, menus, settings, autosave and crash recovery.
 // The documents and their undo stacks live in the Workspace (logic); this class
 // only shows them and routes the user's commands.
+//
+// The layout: the first start (and Window > Reset layout) fills the screen with
+// the default one (applyDefaultLayout); closing the window saves the layout in
+// the settings and the next start restores it.
 #pragma once
 
 #include <QElapsedTimer>
 #include <QMainWindow>
+#include <QList>
 #include <QMap>
+#include <memory>
 
 #include "gui/GuiOptions.h"
 #include "gui/logic/RecoveryStore.h"
 
+class QDockWidget;
 class QMdiArea;
 class QMdiSubWindow;
 class QMenu;
+class QSettings;
 class QTimer;
 class QUndoGroup;
 
@@ -36,6 +45,17 @@ class MainWindow : public QMainWindow {
   RecoveryStore& recovery() { return recovery_; }
   // The widget a tool made, by plugin id (nullptr when the tool is not loaded).
   QWidget* toolWidget(const QString& id) const { return toolWidgets_.value(id); }
+
+  // The tool that is the central widget when it is loaded: the model viewer. The
+  // model browsers and every other tool share one tabbed dock area beside it.
+  static const QString& mainViewTool();
+  // Window > Reset layout: the docks as at the first start, the window filling
+  // the screen.
+  void resetLayout();
+  // Whether the layout came from the settings (false at the first start).
+  bool layoutRestored() const { return layoutRestored_; }
+  // Shows the window: maximized at the first start, as saved otherwise.
+  void showAsAtStart();
 
   // Without dialogs (tests): errors go to lastError() and the status bar, a
   // modified model is closed without asking, recoveries follow the options.
@@ -71,6 +91,12 @@ class MainWindow : public QMainWindow {
  private:
   void buildMenus();
   void loadTools();
+  // The settings of options_.settingsFile, or the application's.
+  std::unique_ptr<QSettings> settings() const;
+  void applyDefaultLayout();
+  bool restoreLayout();
+  void saveLayout();
+  void fillScreen();
   void addDocumentWindow(DocumentSession* document);
   void updateTitles();
   void addRecentFile(const QString& path);
@@ -94,6 +120,10 @@ class MainWindow : public QMainWindow {
   ActiveSession* session_;
   RecoveryStore recovery_;
   QMdiArea* mdi_;
+  QDockWidget* modelsDock_ = nullptr;   // the MDI area, when the viewer is central
+  QDockWidget* undoDock_ = nullptr;
+  QDockWidget* consoleDock_ = nullptr;
+  QList<QDockWidget*> tabbedDocks_;     // the shared dock area's, in tab order
   QUndoGroup* undoGroup_;
   QTimer* autosaveTimer_;
   QMenu* toolsMenu_ = nullptr;
@@ -104,6 +134,7 @@ class MainWindow : public QMainWindow {
   QMap<DocumentSession*, QMdiSubWindow*> windows_;
   bool interactive_ = true;
   bool firstFrameSeen_ = false;
+  bool layoutRestored_ = false;
   QString lastError_;
 };
 

@@ -26,8 +26,10 @@ class ToolPlugin {
   // Called once, after the host has a QApplication.
   virtual QWidget* createToolWidget(ModelSession* session, QWidget* parent) = 0;
 
-  // Where the dock goes first (Qt::DockWidgetArea as int, to keep this header
-  // free of QtWidgets); the user may move it, and the host restores that.
+  // Where the tool would like its dock (Qt::DockWidgetArea as int, to keep this
+  // header free of QtWidgets). A hint only: the ReconSim host opens every tool as a
+  // tab of one dock area beside the viewer; the user may move it, and the host
+  // restores that.
   virtual int preferredDockArea() const = 0;
 };
 
