@@ -80,7 +80,7 @@ install(TARGETS reconsim_sdk LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 add_library(reconsim_host_logic STATIC
   gui/logic/ActiveSession.cpp gui/logic/DocumentSession.cpp gui/logic/OperationCommand.cpp
   gui/logic/PluginRegistry.cpp gui/logic/ProblemLog.cpp gui/logic/RecoveryStore.cpp
-  gui/logic/Workspace.cpp)
+  gui/logic/ScriptCommand.cpp gui/logic/Workspace.cpp)
 set_target_properties(reconsim_host_logic PROPERTIES AUTOMOC ON)
 target_include_directories(reconsim_host_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reconsim_host_logic PUBLIC reconsim_sdk)
@@ -90,7 +90,8 @@ target_compile_definitions(reconsim_host_logic PRIVATE
 # The host's widgets: main window, model browser, dialogs.
 add_library(reconsim_gui STATIC
   gui/GuiMain.cpp gui/widgets/MainWindow.cpp gui/widgets/ModelBrowser.cpp
-  gui/widgets/PluginsDialog.cpp gui/widgets/LuaConsole.cpp)
+  gui/widgets/PluginsDialog.cpp gui/widgets/LuaConsole.cpp gui/logic/DocumentScript.cpp
+  gui/logic/ProcedureExport.cpp)
 set_target_properties(reconsim_gui PROPERTIES AUTOMOC ON)
 target_link_libraries(reconsim_gui PUBLIC reconsim_host_logic reconsim_cli VTK::GUISupportQt)
 target_compile_definitions(reconsim_gui PRIVATE RECONSIM_VERSION="${PROJECT_VERSION}")

@@ -46,6 +46,13 @@ reconsim_gui_test(test_gui_layout LayoutTest.cpp
   closedModelIsNotDrawn)
 add_dependencies(test_gui_layout reconsim_joint_editor reconsim_muscle_editor reconsim_plot_maker
                  reconsim_osteotomy reconsim_motion_player)
+reconsim_gui_test(test_gui_script_document ScriptOnDocumentTest.cpp
+  scriptsRunEditsTheDocument consoleEditsTheDocument failingScriptLeavesTheDocument
+  exportedProcedureReplays)
+# The exported procedure is replayed by the program itself.
+target_compile_definitions(test_gui_script_document PRIVATE
+  RECONSIM_EXECUTABLE="$<TARGET_FILE:reconsim>")
+add_dependencies(test_gui_script_document reconsim)
 reconsim_gui_test(test_gui_plugins PluginTest.cpp
   wrongApiAndCorruptAreRefused duplicateIdIsRefused exceptionsFromToolsAreReported)
 

@@ -7,6 +7,7 @@
 
 #include "gui/logic/OperationCommand.h"
 #include "gui/logic/ProblemLog.h"
+#include "gui/logic/ScriptCommand.h"
 #include "io/ModelReader.h"
 #include "io/ModelWriter.h"
 #include "io/OsimWriter.h"
@@ -53,6 +54,8 @@ DocumentSession::DocumentSession(Model model, QString jointFile, QString muscleF
       state_(surgery_.model()),
       jointFile_(QFileInfo(jointFile).absoluteFilePath()),
       muscleFile_(muscleFile.isEmpty() ? QString() : QFileInfo(muscleFile).absoluteFilePath()),
+      originJointFile_(jointFile_),
+      originMuscleFile_(muscleFile_),
       serial_(nextSerial++) {
   evaluate_pose(surgery_.model(), state_);
   connect(&undoStack_, &QUndoStack::cleanChanged, this,
@@ -102,6 +105,50 @@ bool DocumentSession::apply(const Operation& operation, QString* error) {
     return false;
   }
   return true;
+}
+
+bool DocumentSession::applyScript(const std::vector<Operation>& operations, const QString& text,
+                                  QString* error) {
+  if (operations.empty()) return true;
+  try {
+    SurgerySession trial = surgery_;
+    for (const Operation& op : operations) trial.apply(op);
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+  undoStack_.push(new ScriptCommand(this, &surgery_, operations, text));
+  return true;
+}
+
+DocumentSession::Defaults DocumentSession::coordinateDefaults() const {
+  Defaults defaults;
+  for (const Coordinate& c : model().coordinates) defaults.push_back(c.default_value);
+  return defaults;
+}
+
+void DocumentSession::modelEditedByScript(const Defaults& before) {
+  const Model& m = model();
+  std::vector<double> q = state_.q;
+  state_ = State(m);  // the muscle list may have changed
+  for (std::size_t i = 0; i < q.size() && i < state_.q.size(); ++i) {
+    const double now = m.coordinates[i].default_value;
+    state_.q[i] = i < before.size() && before[i] != now ? now : q[i];
+  }
+  replan_kinematics(m, state_);
+  if (selectedMuscle_ >= static_cast<int>(m.muscles.size())) {
+    selectedMuscle_ = -1;
+    selectedPoint_ = -1;
+  }
+  if (selectedMuscle_ >= 0 &&
+      selectedPoint_ >= static_cast<int>(m.muscles[selectedMuscle_].points.size())) {
+    selectedPoint_ = -1;
+  }
+  reevaluate();
+  const sdk::ModelChange change{sdk::ModelChange::Kind::Everything, -1};
+  guarded(QStringLiteral("modelChanged"), [&] { emit modelChanged(change); });
+  guarded(QStringLiteral("poseChanged"), [this] { emit poseChanged(); });
+  emit modifiedChanged(isModified());
 }
 
 void DocumentSession::modelEdited(const ModelPart& part) {
@@ -189,6 +236,8 @@ QString DocumentSession::procedure() const {
 void DocumentSession::setFiles(const QString& jointFile, const QString& muscleFile) {
   jointFile_ = jointFile;
   muscleFile_ = muscleFile;
+  originJointFile_.clear();
+  originMuscleFile_.clear();
 }
 
 }  // namespace reconsim::gui

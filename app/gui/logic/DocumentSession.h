@@ -6,6 +6,7 @@
 #include <QString>
 #include <QUndoStack>
 #include <memory>
+#include <vector>
 
 #include "reconsim/sdk/ModelSession.h"
 #include "surgery/SurgerySession.h"
@@ -36,10 +37,22 @@ class DocumentSession : public sdk::ModelSession {
   void setSelection(int muscle, int pathPoint = -1) override;
   void reportProblem(const QString& toolId, const QString& message) override;
 
+  // A script's operations on this document (its run of rs.document()), as one
+  // undo step named `text`. They are first tried in order on a copy: when one does
+  // not apply, returns false with `error` set and the document unchanged. No
+  // operations: nothing is pushed.
+  bool applyScript(const std::vector<Operation>& operations, const QString& text,
+                   QString* error = nullptr);
+
   QUndoStack* undoStack() { return &undoStack_; }
   const SurgerySession& surgery() const { return surgery_; }
   QString jointFile() const { return jointFile_; }
   QString muscleFile() const { return muscleFile_; }
+  // The files the procedure log starts from (the model as opened, before any
+  // edit): what an exported procedure loads. Saving does not change them; a model
+  // restored from a crash has none (its start is the autosave, now gone).
+  QString originJointFile() const { return originJointFile_; }
+  QString originMuscleFile() const { return originMuscleFile_; }
   // A document id unique in this process (autosave folders are named by it).
   int serial() const { return serial_; }
 
@@ -62,6 +75,12 @@ class DocumentSession : public sdk::ModelSession {
 
   // Called by the undo commands after the model changed (apply, undo, redo).
   void modelEdited(const ModelPart& part);
+  // The same after a script's operations (ScriptCommand): any part may have
+  // changed, so tools hear of a change of everything; the pose follows each
+  // coordinate whose default value (a recorded pose) changed from `before`.
+  using Defaults = std::vector<double>;
+  Defaults coordinateDefaults() const;
+  void modelEditedByScript(const Defaults& before);
 
  signals:
   void modifiedChanged(bool modified);
@@ -74,6 +93,8 @@ class DocumentSession : public sdk::ModelSession {
   QUndoStack undoStack_;
   QString jointFile_;
   QString muscleFile_;
+  QString originJointFile_;
+  QString originMuscleFile_;
   int selectedMuscle_ = -1;
   int selectedPoint_ = -1;
   bool forcedModified_ = false;

@@ -1,10 +1,11 @@
-// Scripts > Lua console: Lua chunks run on a copy of the current model (as
-// reconsim.load_default()) in the same sandbox as `reconsim run`, with what they
-// print shown below. Each chunk runs in a fresh state: a console for trying the
-// procedure API, not a second way to edit the document (edits go through tools
-// and operations, so that they are undoable).
+// Scripts > Lua console: Lua chunks run on the current document in the same
+// sandbox as `reconsim run`, with what they print shown above the input. The
+// document is rs.document() (require("reconsim").document()): a chunk's edits to
+// it become one undo step of the document (DocumentScript.h). Each chunk runs in
+// a fresh Lua state. Scripts > Run shows its output here too.
 #pragma once
 
+#include <QTemporaryDir>
 #include <QWidget>
 
 class QPlainTextEdit;
@@ -19,13 +20,18 @@ class LuaConsole : public QWidget {
  public:
   explicit LuaConsole(Workspace* workspace, QWidget* parent = nullptr);
 
-  // Runs `code` and returns what it printed (and its error, if any).
+  // Runs `code` on the current document and returns what it printed (and its
+  // error, if any).
   QString run(const QString& code);
+  // Adds lines to the output (what a script run from the menu printed).
+  void appendOutput(const QString& text);
+  QString output() const;
 
  private:
   Workspace* workspace_;
   QPlainTextEdit* output_;
   QPlainTextEdit* input_;
+  QTemporaryDir files_;  // the chunks' output folder, for the console's life
 };
 
 }  // namespace reconsim::gui

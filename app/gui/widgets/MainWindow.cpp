@@ -13,14 +13,15 @@
 #include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
-#include <QTemporaryDir>
 #include <QTimer>
 #include <QUndoGroup>
 #include <QUndoView>
 #include <algorithm>
 
 #include "gui/logic/ActiveSession.h"
+#include "gui/logic/DocumentScript.h"
 #include "gui/logic/DocumentSession.h"
+#include "gui/logic/ProcedureExport.h"
 #include "gui/logic/PluginRegistry.h"
 #include "gui/logic/ProblemLog.h"
 #include "gui/logic/Workspace.h"
@@ -30,7 +31,6 @@
 #include "io/ModelWriter.h"
 #include "reconsim/sdk/ToolPlugin.h"
 #include "render/Render.h"
-#include "script/ScriptRunner.h"
 
 namespace reconsim::gui {
 
@@ -547,7 +547,9 @@ bool MainWindow::exportProcedureTo(const QString& luaFile) {
   DocumentSession* d = workspace_->current();
   if (!d) return false;
   try {
-    write_file_atomically(luaFile.toStdString(), d->procedure().toStdString());
+    // A script that runs on its own: it loads the model the document was opened
+    // from, replays the edits and saves the result (`reconsim run FILE --out DIR`).
+    write_file_atomically(luaFile.toStdString(), standaloneProcedure(*d).toStdString());
   } catch (const std::exception& error) {
     reportError(QString::fromUtf8(error.what()));
     return false;
@@ -593,24 +595,34 @@ void MainWindow::runScript() {
   if (script.isEmpty()) return;
   const QString out = QFileDialog::getExistingDirectory(this, tr("Folder for the script's output"));
   if (out.isEmpty()) return;
-  // The script sees the current model (with its edits) as reconsim.load_default():
-  // a copy written to a temporary folder, so the script cannot touch the document.
-  QTemporaryDir copy;
-  try {
-    save_model(d->model(), copy.path().toStdString(), "model", true);
-    ScriptOptions options;
-    options.output_dir = out.toStdString();
-    options.read_dirs = {d->modelFolder().toStdString(), copy.path().toStdString()};
-    options.default_model = (copy.path() + QStringLiteral("/model.jnt")).toStdString();
-    const ScriptResult result = ScriptRunner(options).run_file(script.toStdString());
-    if (!result.ok) {
-      reportError(QString::fromStdString(result.error));
-    } else {
-      statusBar()->showMessage(tr("%1 finished; output in %2").arg(script, out), 10000);
-    }
-  } catch (const std::exception& error) {
-    reportError(QString::fromUtf8(error.what()));
+  runScriptFile(script, out);
+}
+
+bool MainWindow::runScriptFile(const QString& script, const QString& outputFolder) {
+  DocumentSession* d = workspace_->current();
+  if (!d) {
+    reportError(tr("Open a model to run %1 on.").arg(script));
+    return false;
   }
+  // What it prints goes to the console, opened for it.
+  auto* console = consoleDock_->findChild<LuaConsole*>();
+  consoleDock_->show();
+  consoleDock_->raise();
+  console->appendOutput(tr("> run %1").arg(script));
+  const DocumentScriptRun result = runScriptFileOnDocument(
+      *d, script, outputFolder, [console](const QString& line) { console->appendOutput(line); });
+  if (!result.ok) {
+    console->appendOutput(result.error);
+    reportError(result.error);
+    return false;
+  }
+  statusBar()->showMessage(
+      tr("%1 finished: %2 edit(s) of %3; output in %4")
+          .arg(QFileInfo(script).fileName())
+          .arg(result.operations)
+          .arg(d->modelName(), outputFolder),
+      10000);
+  return true;
 }
 
 void MainWindow::showAbout() {

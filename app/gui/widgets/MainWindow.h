@@ -75,6 +75,9 @@ class MainWindow : public QMainWindow {
   // File > Export: the current model's procedure as Lua, and its picture (PNG).
   bool exportProcedureTo(const QString& luaFile);
   bool exportImageTo(const QString& pngFile);
+  // Scripts > Run once the files are chosen: `script` on the current model, its
+  // edits of rs.document() one undo step, what it prints in the Lua console.
+  bool runScriptFile(const QString& script, const QString& outputFolder);
 
  signals:
   // Emitted once, when a tool first draws (or, without such a tool, when the window
