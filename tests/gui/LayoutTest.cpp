@@ -6,6 +6,8 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QMainWindow>
+#include <QMenu>
+#include <QMenuBar>
 #include <QScreen>
 #include <QSet>
 #include <algorithm>
@@ -141,12 +143,21 @@ class LayoutTest : public QObject {
     for (const char* name : {"dock.luaConsole", "dock.undoHistory"}) {
       QVERIFY2(!dock(*window, QString::fromLatin1(name))->toggleViewAction()->isChecked(), name);
     }
-    // Every tool opens from the Tools menu: raising its tab shows it.
+    // Every tool opens from the Tools menu, in front of its tab group.
     QDockWidget* plot = dock(*window, QStringLiteral("tool.plot_maker"));
-    plot->raise();
+    QAction* entry = plot->toggleViewAction();
+    QMenu* tools = nullptr;
+    for (QAction* menu : window->menuBar()->actions()) {
+      if (menu->text() == QStringLiteral("&Tools")) tools = menu->menu();
+    }
+    QVERIFY(tools && tools->actions().contains(entry));
+    entry->trigger();  // closes it
+    QVERIFY(!entry->isChecked());
+    entry->trigger();  // opens it again
     QTest::qWait(100);
     QVERIFY(plot->isVisible() && !plot->visibleRegion().isEmpty());
     QVERIFY(models->visibleRegion().isEmpty());  // its tab is behind now
+    QVERIFY(window->tabifiedDockWidgets(models).contains(plot));
     models->raise();
     QTest::qWait(300);
 

@@ -105,7 +105,7 @@ MainWindow::MainWindow(const GuiOptions& options, PluginRegistry& plugins, QWidg
     modelsDock_->setWidget(mdi_);
     addDockWidget(Qt::RightDockWidgetArea, modelsDock_);
     tabbedDocks_.prepend(modelsDock_);
-    toolsMenu_->insertAction(toolsMenu_->actions().value(0), modelsDock_->toggleViewAction());
+    addToolsMenuEntry(modelsDock_, toolsMenu_->actions().value(0));
   } else {
     setCentralWidget(mdi_);
   }
@@ -279,7 +279,7 @@ void MainWindow::loadTools() {
       dock->setObjectName(QStringLiteral("tool.") + record.id);
       dock->setWidget(widget);
       addDockWidget(Qt::RightDockWidgetArea, dock);
-      toolsMenu_->addAction(dock->toggleViewAction());
+      addToolsMenuEntry(dock);
       tabbedDocks_ += dock;
     }
     // A tool that draws says so with a frameRendered() signal (by name, so the
@@ -291,6 +291,15 @@ void MainWindow::loadTools() {
   if (toolWidgets_.isEmpty()) {
     QTimer::singleShot(0, this, &MainWindow::onFirstFrame);
   }
+}
+
+void MainWindow::addToolsMenuEntry(QDockWidget* dock, QAction* before) {
+  QAction* toggle = dock->toggleViewAction();
+  toolsMenu_->insertAction(before, toggle);
+  // Opened from the menu, a tool comes to the front of its tab group.
+  connect(toggle, &QAction::triggered, dock, [dock](bool open) {
+    if (open) dock->raise();
+  });
 }
 
 void MainWindow::onFirstFrame() {

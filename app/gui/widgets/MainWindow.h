@@ -18,6 +18,7 @@
 #include "gui/GuiOptions.h"
 #include "gui/logic/RecoveryStore.h"
 
+class QAction;
 class QDockWidget;
 class QMdiArea;
 class QMdiSubWindow;
@@ -97,6 +98,8 @@ class MainWindow : public QMainWindow {
   // The settings of options_.settingsFile, or the application's.
   std::unique_ptr<QSettings> settings() const;
   void applyDefaultLayout();
+  // The dock's Tools menu entry (before `before`, or last).
+  void addToolsMenuEntry(QDockWidget* dock, QAction* before = nullptr);
   bool restoreLayout();
   void saveLayout();
   void fillScreen();
