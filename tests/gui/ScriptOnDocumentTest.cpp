@@ -96,7 +96,8 @@ class ScriptOnDocumentTest : public QObject {
                       "m:undo()  -- net of undo: the tenotomy is not the document's\n"
                       "local copy = rs.load_default()\n"
                       "copy:remove_muscle('SAR')  -- an independent model\n"
-                      "print('muscles', #m:muscles(), #copy:muscles())\n"));
+                      "print('muscles', #m:muscles(), #copy:muscles())\n"
+                      "rs.write_json('count.json', {muscles = #m:muscles()})  -- into --out\n"));
     const double sol = tendonSlack(*document_, "SOL");
     QCOMPARE(tableRows(), 44);
     QVERIFY2(window_->runScriptFile(script, dir + QStringLiteral("/out")),
@@ -117,10 +118,12 @@ class ScriptOnDocumentTest : public QObject {
     QVERIFY2(!procedure.contains(QStringLiteral("tenotomy")), qPrintable(procedure));
     // The tools were told: the moment table lists 43 muscles.
     QCOMPARE(tableRows(), 43);
-    // What it printed is in the console (opened for it).
+    // What it printed is in the console (opened for it); what it wrote, in the
+    // folder chosen for it.
     QVERIFY(window_->findChild<QDockWidget*>(QStringLiteral("dock.luaConsole"))->isVisible());
     QVERIFY2(console()->output().contains(QStringLiteral("muscles\t43\t43")),
              qPrintable(console()->output()));
+    QVERIFY(QFileInfo::exists(dir + QStringLiteral("/out/count.json")));
 
     // Edit > Undo takes the whole run back.
     undoFromMenu();
