@@ -48,7 +48,7 @@ add_dependencies(test_gui_layout reconsim_joint_editor reconsim_muscle_editor re
                  reconsim_osteotomy reconsim_motion_player)
 reconsim_gui_test(test_gui_script_document ScriptOnDocumentTest.cpp
   scriptsRunEditsTheDocument consoleEditsTheDocument failingScriptLeavesTheDocument
-  exportedProcedureReplays)
+  exportedProcedureReplays exportedProcedureOfAnotherModelReplays)
 # The exported procedure is replayed by the program itself.
 target_compile_definitions(test_gui_script_document PRIVATE
   RECONSIM_EXECUTABLE="$<TARGET_FILE:reconsim>")

@@ -68,6 +68,12 @@ class ScriptOnDocumentTest : public QObject {
   }
 
  private slots:
+  void initTestCase() {
+    // The shipped model is the one the tests open (the test programs do not sit
+    // where the host looks for its resources).
+    qputenv("RECONSIM_RESOURCE_DIR", QDir(kModel + QStringLiteral("/../..")).absolutePath().toLocal8Bit());
+  }
+
   void init() {
     plugins_.discover(pluginSearchPath({}));
     QVERIFY(plugins_.find(QStringLiteral("moment_table")));
@@ -186,6 +192,37 @@ class ScriptOnDocumentTest : public QObject {
     QVERIFY(console()->output().contains(QStringLiteral("NOSUCH")));
   }
 
+  // Exports the current document's procedure, replays it with `reconsim run`
+  // (and `extra` arguments), and compares the result with the document as the GUI
+  // saves it.
+  void exportAndReplay(const QString& name, const QStringList& extra) {
+    const QString dir = folder(name);
+    const QString lua = dir + QStringLiteral("/saved.lua");
+    QVERIFY2(window_->exportProcedureTo(lua), qPrintable(window_->lastError()));
+    QProcess run;
+    run.setProcessChannelMode(QProcess::MergedChannels);
+    run.setWorkingDirectory(scratch().path());
+    run.start(QStringLiteral(RECONSIM_EXECUTABLE),
+              QStringList{QStringLiteral("run"), lua, QStringLiteral("--out"),
+                          dir + QStringLiteral("/out")} +
+                  extra);
+    QVERIFY(run.waitForFinished(60000));
+    const QByteArray output = run.readAll();
+    QVERIFY2(run.exitStatus() == QProcess::NormalExit && run.exitCode() == 0, output.constData());
+    const QString replayed = dir + QStringLiteral("/out/model.jnt");
+    QVERIFY2(QFileInfo::exists(replayed), output.constData());
+    QVERIFY(window_->saveDocumentAs(document_, dir + QStringLiteral("/gui/model.jnt")));
+    const Model fromGui = load_model((dir + QStringLiteral("/gui/model.jnt")).toStdString()).model;
+    const Model fromReplay = load_model(replayed.toStdString()).model;
+    QVERIFY2(differences(fromGui, fromReplay).isEmpty(),
+             qPrintable(differences(fromGui, fromReplay)));
+  }
+
+  QByteArray savedProcedure(const QString& name) const {
+    QFile f(folder(name) + QStringLiteral("/saved.lua"));
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+  }
+
   void exportedProcedureReplays() {
     // Edits from a tool's path (the session), and from a script.
     QVERIFY(window_->session()->apply(SetCoordinate{"knee_angle", degrees_to_radians(-30.0)}));
@@ -198,27 +235,37 @@ class ScriptOnDocumentTest : public QObject {
     QVERIFY2(printed.isEmpty(), qPrintable(printed));
     QCOMPARE(document_->undoStack()->count(), 4);
 
-    const QString dir = folder(QStringLiteral("replay"));
-    const QString lua = dir + QStringLiteral("/saved.lua");
-    QVERIFY2(window_->exportProcedureTo(lua), qPrintable(window_->lastError()));
-    QProcess run;
-    run.setProcessChannelMode(QProcess::MergedChannels);
-    run.setWorkingDirectory(scratch().path());
-    run.start(QStringLiteral(RECONSIM_EXECUTABLE),
-              {QStringLiteral("run"), lua, QStringLiteral("--out"), dir + QStringLiteral("/out")});
-    QVERIFY(run.waitForFinished(60000));
-    const QByteArray output = run.readAll();
-    QVERIFY2(run.exitStatus() == QProcess::NormalExit && run.exitCode() == 0, output.constData());
+    // The shipped model: the file loads it as load_default(), on any machine.
+    exportAndReplay(QStringLiteral("replay"), {});
+    QVERIFY(savedProcedure(QStringLiteral("replay")).contains("reconsim.load_default()"));
+  }
 
-    // The replayed model is the document's: both written and read back the same way.
-    const QString replayed = dir + QStringLiteral("/out/model.jnt");
-    QVERIFY2(QFileInfo::exists(replayed), output.constData());
-    QVERIFY(window_->saveDocumentAs(document_, dir + QStringLiteral("/gui/model.jnt")));
-    const Model fromGui = load_model((dir + QStringLiteral("/gui/model.jnt")).toStdString()).model;
-    const Model fromReplay = load_model(replayed.toStdString()).model;
-    QVERIFY2(differences(fromGui, fromReplay).isEmpty(),
-             qPrintable(differences(fromGui, fromReplay)));
-    QCOMPARE(fromReplay.find_muscle("GRA"), -1);
+  void exportedProcedureOfAnotherModelReplays() {
+    // A model of the user's: the file loads the files it was opened from, read
+    // with --read.
+    const QString models = folder(QStringLiteral("mine"));
+    const QString joint = models + QStringLiteral("/lower_limb_1990.jnt");
+    const QString from = kModel + QStringLiteral("/lower_limb_1990");
+    QVERIFY(QFile::copy(from + QStringLiteral(".jnt"), joint));
+    QVERIFY(QFile::copy(from + QStringLiteral(".msl"), models + QStringLiteral("/lower_limb_1990.msl")));
+    window_->closeDocument(document_);
+    document_ = window_->openModel(joint);
+    QVERIFY2(document_, qPrintable(window_->lastError()));
+    QVERIFY(document_->apply(ChangeTendonLength{"SOL", 0.012, LengthUnit::Metres}));
+    exportAndReplay(QStringLiteral("replay-mine"), {QStringLiteral("--read"), models});
+    const QByteArray first = savedProcedure(QStringLiteral("replay-mine"));
+    QVERIFY2(first.contains("/mine/lower_limb_1990.jnt") &&
+                 first.contains("m:lengthen_tendon(\"SOL\", 0.012)"),
+             first.constData());
+
+    // Saved over those files, they no longer hold the start: the export writes
+    // the starting model beside the script, and the replay still gives the model.
+    QVERIFY(window_->saveDocumentAs(document_, joint));
+    QVERIFY(document_->apply(Tenotomy{"GRA", true}));
+    exportAndReplay(QStringLiteral("replay-saved"), {});
+    const QByteArray second = savedProcedure(QStringLiteral("replay-saved"));
+    QVERIFY2(second.contains("saved_start/model.jnt") && !second.contains("/mine/"),
+             second.constData());
   }
 };
 

@@ -217,6 +217,7 @@ void DocumentSession::saveAs(const QString& jointFile) {
   // An OpenSim model is written back as one (OsimWriter.h); the session's files stay.
   if (target.suffix().compare(QLatin1String("osim"), Qt::CaseInsensitive) == 0) {
     export_osim(model(), target.absoluteFilePath().toStdString(), /*overwrite=*/true);
+    forgetOriginIfOverwritten(target.absoluteFilePath(), QString());
     jointFile_ = target.absoluteFilePath();
     muscleFile_.clear();
     setModified(false);
@@ -224,9 +225,24 @@ void DocumentSession::saveAs(const QString& jointFile) {
   }
   const SavedFiles saved = save_model(model(), target.absolutePath().toStdString(),
                                       target.completeBaseName().toStdString(), true);
+  forgetOriginIfOverwritten(QString::fromStdString(saved.joint_file),
+                            QString::fromStdString(saved.muscle_file));
   jointFile_ = QFileInfo(QString::fromStdString(saved.joint_file)).absoluteFilePath();
   muscleFile_ = QFileInfo(QString::fromStdString(saved.muscle_file)).absoluteFilePath();
   setModified(false);
+}
+
+void DocumentSession::forgetOriginIfOverwritten(const QString& jointFile,
+                                                const QString& muscleFile) {
+  const auto same = [](const QString& a, const QString& b) {
+    return !a.isEmpty() && !b.isEmpty() &&
+           QFileInfo(a).absoluteFilePath() == QFileInfo(b).absoluteFilePath();
+  };
+  if (same(jointFile, originJointFile_) || same(jointFile, originMuscleFile_) ||
+      same(muscleFile, originJointFile_) || same(muscleFile, originMuscleFile_)) {
+    originJointFile_.clear();
+    originMuscleFile_.clear();
+  }
 }
 
 QString DocumentSession::procedure() const {

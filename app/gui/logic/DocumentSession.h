@@ -87,6 +87,8 @@ class DocumentSession : public sdk::ModelSession {
 
  private:
   void reevaluate();
+  // A save over the files the edits start from: they hold the start no more.
+  void forgetOriginIfOverwritten(const QString& jointFile, const QString& muscleFile);
 
   SurgerySession surgery_;
   State state_;

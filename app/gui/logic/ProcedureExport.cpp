@@ -4,6 +4,7 @@
 
 #include "cli/ResourcePaths.h"
 #include "gui/logic/DocumentSession.h"
+#include "io/ModelWriter.h"
 
 namespace reconsim::gui {
 
@@ -32,8 +33,19 @@ ProcedureModelSource procedureSource(const DocumentSession& document) {
   return source;
 }
 
-QString standaloneProcedure(const DocumentSession& document) {
-  return QString::fromStdString(standalone_procedure(document.surgery(), procedureSource(document)));
+void writeStandaloneProcedure(const DocumentSession& document, const QString& luaFile) {
+  ProcedureModelSource source = procedureSource(document);
+  if (!source.shipped_default && source.model_file.empty()) {
+    const QFileInfo script(luaFile);
+    const QString folder =
+        script.absolutePath() + QLatin1Char('/') + script.completeBaseName() + QStringLiteral("_start");
+    const SavedFiles saved =
+        save_model(document.surgery().original(), folder.toStdString(), "model", true);
+    source.model_file = saved.joint_file;
+    source.muscle_file = saved.muscle_file;
+  }
+  write_file_atomically(luaFile.toStdString(),
+                        standalone_procedure(document.surgery(), source));
 }
 
 }  // namespace reconsim::gui

@@ -556,9 +556,9 @@ bool MainWindow::exportProcedureTo(const QString& luaFile) {
   DocumentSession* d = workspace_->current();
   if (!d) return false;
   try {
-    // A script that runs on its own: it loads the model the document was opened
-    // from, replays the edits and saves the result (`reconsim run FILE --out DIR`).
-    write_file_atomically(luaFile.toStdString(), standaloneProcedure(*d).toStdString());
+    // A script that runs on its own: it loads the model the document's edits
+    // start from, replays them and saves the result (`reconsim run FILE --out DIR`).
+    writeStandaloneProcedure(*d, luaFile);
   } catch (const std::exception& error) {
     reportError(QString::fromUtf8(error.what()));
     return false;
