@@ -25,9 +25,9 @@ inline QTemporaryDir& scratch() {
 }
 
 // The README's pictures (docs/images/NAME) as the tests make them: in
-// $RECONSIM_DOCS_IMAGES when set (RECONSIM_DOCS_IMAGES=docs/images to refresh
-// the README's), otherwise in the build tree's docs-images folder, so that every
-// run makes them afresh and they can be looked at.
+// $RECONSIM_DOCS_IMAGES when set (an absolute path, e.g. "$PWD/docs/images" to
+// refresh the README's), otherwise in the build tree's docs-images folder, so
+// that every run makes them afresh and they can be looked at.
 inline bool saveDocsImage(const QImage& image, const QString& name) {
   const QByteArray env = qgetenv("RECONSIM_DOCS_IMAGES");
   const QString folder =
