@@ -149,6 +149,10 @@ struct PlotChart::Impl {
                      legend.position == LegendPosition::TopCenter;
     chart->GetLegend()->SetHorizontalAlignment(horizontal);
     chart->GetLegend()->SetVerticalAlignment(top ? vtkChartLegend::TOP : vtkChartLegend::BOTTOM);
+    // vtkChartXY moves its legend only when it lays itself out again, which it does
+    // for a new size or when an axis changed since: mark one, so that a chart on
+    // screen (the plot maker) follows a new placement at its next paint.
+    chart->GetAxis(vtkAxis::LEFT)->Modified();
   }
 
   void rebuild(const PlotData& data) {

@@ -118,6 +118,14 @@ bool PlotChartView::eventFilter(QObject* watched, QEvent* event) {
         }
         break;
       }
+      case QEvent::Resize: {
+        // The best corner for the legend depends on the chart's shape: place it
+        // again for the new size (device pixels, as VTK draws).
+        const qreal ratio = view_->devicePixelRatioF();
+        chart_.fit_legend(static_cast<int>(view_->width() * ratio),
+                          static_cast<int>(view_->height() * ratio));
+        break;
+      }
       case QEvent::KeyPress:
       case QEvent::KeyRelease:
         // VTK's keys (e, q: end the program; w, s: wire frame) mean nothing here.

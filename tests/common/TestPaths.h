@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace reconsim::test {
@@ -45,6 +47,14 @@ inline bool temporary_left_for(const std::filesystem::path& target) {
     if (entry.path().filename().string().rfind(prefix, 0) == 0) return true;
   }
   return false;
+}
+
+// A file's bytes ("" when it cannot be read).
+inline std::string file_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 }  // namespace reconsim::test

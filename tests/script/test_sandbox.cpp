@@ -91,7 +91,14 @@ TEST_F(Sandbox, RunawayScriptsAreStopped) {
   options_.timeout_seconds = 20;
   expect_refused("local s = 'x' while true do s = s .. s end", "not enough memory");
   expect_refused("local t = {} for i = 1, 1e9 do t[i] = {i} end", "not enough memory");
-  expect_refused("local s = string.rep('x', 1 << 40)", "");  // too large or out of memory
+  {
+    // A terabyte string: Lua either refuses the size or runs out of the limit.
+    const ScriptResult huge = run("local s = string.rep('x', 1 << 40)");
+    EXPECT_FALSE(huge.ok);
+    EXPECT_TRUE(huge.error.find("not enough memory") != std::string::npos ||
+                huge.error.find("resulting string too large") != std::string::npos)
+        << huge.error;
+  }
   expect_refused("local function f(n) return 1 + f(n + 1) end f(1)", "stack overflow");
 }
 

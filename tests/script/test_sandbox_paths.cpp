@@ -20,12 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test::file_bytes;
 
 // A test folder with the places a script may and may not reach:
 //   scripts/      the script's folder (reads), with scripts/a/b.lua and data.txt
@@ -85,7 +80,7 @@ class SandboxPaths : public ::testing::Test {
         files[relative.string()] = "-> " + fs::read_symlink(it->path()).string();
         it.disable_recursion_pending();
       } else if (it->is_regular_file()) {
-        files[relative.string()] = slurp(it->path());
+        files[relative.string()] = file_bytes(it->path());
       } else {
         files[relative.string()] = "(folder)";
       }
@@ -137,7 +132,7 @@ TEST_F(SandboxPaths, AbsolutePathsOutsideTheFoldersAreRefusedByEveryFunction) {
   EXPECT_NE(read.error.find((dir_ / "scripts").string()), std::string::npos) << read.error;
   const ScriptResult write = run("io.open(" + q + ", 'w')");
   EXPECT_NE(write.error.find("--out DIR"), std::string::npos) << write.error;
-  EXPECT_EQ(slurp(dir_ / "honey/secret.txt"), "HONEY\n");
+  EXPECT_EQ(file_bytes(dir_ / "honey/secret.txt"), "HONEY\n");
   EXPECT_FALSE(fs::exists(dir_ / "x.csv"));
 }
 
@@ -147,7 +142,7 @@ TEST_F(SandboxPaths, DotDotThatEscapesOnlyAfterNormalizationIsRefused) {
   expect_refused("io.open('new/deeper/../../../secret.txt', 'w')", "is not allowed");
   expect_refused("io.open(reconsim.output_folder() .. '/x/../../secret.txt', 'a')",
                  "is not allowed");
-  EXPECT_EQ(slurp(dir_ / "secret.txt"), "HONEY\n");
+  EXPECT_EQ(file_bytes(dir_ / "secret.txt"), "HONEY\n");
   // What stays inside is allowed, and is where the script meant.
   EXPECT_EQ(run("assert(io.open('a/../data.txt')):close()\n"
                 "assert(io.open('x/../kept.txt', 'w')):close()")

@@ -17,12 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test::file_bytes;
 
 class ScriptDocument : public ::testing::Test {
  protected:
@@ -97,7 +92,7 @@ TEST_F(ScriptDocument, ASavedProcedureReplaysOnItsOwn) {
         "m:save('direct')\n"
         "m:save_procedure('saved.lua')\n");
     ASSERT_TRUE(made.ok) << made.error;
-    const std::string saved = slurp(dir_ / "out/saved.lua");
+    const std::string saved = file_bytes(dir_ / "out/saved.lua");
     EXPECT_NE(saved.find("local m = reconsim.load"), std::string::npos) << saved;
 
     ScriptOptions replay = options_;
@@ -105,8 +100,8 @@ TEST_F(ScriptDocument, ASavedProcedureReplaysOnItsOwn) {
     const ScriptResult again = ScriptRunner(replay).run_file((dir_ / "out/saved.lua").string());
     ASSERT_TRUE(again.ok) << again.error << "\n" << saved;
     for (const char* file : {"model.jnt", "model.msl"}) {
-      EXPECT_EQ(slurp(dir_ / "replayed" / file), slurp(dir_ / "out/direct" / file)) << file;
-      EXPECT_FALSE(slurp(dir_ / "replayed" / file).empty()) << file;
+      EXPECT_EQ(file_bytes(dir_ / "replayed" / file), file_bytes(dir_ / "out/direct" / file)) << file;
+      EXPECT_FALSE(file_bytes(dir_ / "replayed" / file).empty()) << file;
     }
   }
 }
