@@ -25,6 +25,8 @@ reconsim_add_test_suite(io reconsim_io pugixml::pugixml)
 reconsim_add_test_suite(engine reconsim_io)
 reconsim_add_test_suite(script reconsim_script)
 reconsim_add_test_suite(surgery reconsim_surgery reconsim_io)
+# The dependency rule of docs/architecture.md, read off every source file's includes.
+reconsim_add_test_suite(architecture)
 
 # The plot maker's curves (core) and, with the render layer, its charts and files.
 add_subdirectory(plot)
