@@ -2,7 +2,7 @@ find_package(CLI11 REQUIRED)
 
 # The command-line front end; works without a display.
 add_library(reconsim_cli STATIC
-  cli/ResourcePaths.cpp
+  common/ResourcePaths.cpp
   cli/CommandLine.cpp
   cli/InfoCommand.cpp
   cli/PrintError.cpp
@@ -81,7 +81,7 @@ install(TARGETS reconsim_sdk LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # and `reconsim plugins` use it without a display.
 add_library(reconsim_host_logic STATIC
   gui/logic/ActiveSession.cpp gui/logic/DocumentSession.cpp gui/logic/OperationCommand.cpp
-  gui/logic/PluginRegistry.cpp gui/logic/ProblemLog.cpp gui/logic/RecoveryStore.cpp
+  common/PluginRegistry.cpp gui/logic/ProblemLog.cpp gui/logic/RecoveryStore.cpp
   gui/logic/ScriptCommand.cpp gui/logic/Workspace.cpp)
 set_target_properties(reconsim_host_logic PROPERTIES AUTOMOC ON)
 target_include_directories(reconsim_host_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,7 +4,7 @@
 
 #include "cli/Commands.h"
 #include "cli/ModelArguments.h"
-#include "cli/ResourcePaths.h"
+#include "common/ResourcePaths.h"
 #include "io/ModelReader.h"
 #include "model/Evaluation.h"
 #include "model/Units.h"

@@ -3,7 +3,7 @@
 #include "cli/Commands.h"
 #include "cli/ModelJson.h"
 #include "cli/RenamedOptions.h"
-#include "cli/ResourcePaths.h"
+#include "common/ResourcePaths.h"
 #include "io/ModelReader.h"
 
 namespace reconsim {

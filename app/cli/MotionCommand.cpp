@@ -10,7 +10,7 @@
 #include "cli/ModelArguments.h"
 #include "cli/MotionArguments.h"
 #include "cli/RenamedOptions.h"
-#include "cli/ResourcePaths.h"
+#include "common/ResourcePaths.h"
 #include "io/ModelReader.h"
 #include "io/AtomicFile.h"
 #ifdef RECONSIM_HAVE_RENDER

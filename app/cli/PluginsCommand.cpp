@@ -9,7 +9,7 @@
 #include <iostream>
 
 #include "cli/Commands.h"
-#include "gui/logic/PluginRegistry.h"
+#include "common/PluginRegistry.h"
 #include "reconsim/sdk/SdkVersion.h"
 
 namespace reconsim {

@@ -9,7 +9,7 @@
 #include "cli/ModelArguments.h"
 #include "cli/MotionArguments.h"
 #include "cli/RenamedOptions.h"
-#include "cli/ResourcePaths.h"
+#include "common/ResourcePaths.h"
 #include "io/CoordinateMapping.h"
 #include "io/ModelReader.h"
 #include "io/MotionFile.h"

@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "cli/Commands.h"
-#include "cli/ResourcePaths.h"
+#include "common/ResourcePaths.h"
 #include "script/ScriptRunner.h"
 
 namespace reconsim {

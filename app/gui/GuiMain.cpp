@@ -17,8 +17,8 @@
 #include <iostream>
 #include <sstream>
 
-#include "cli/ResourcePaths.h"
-#include "gui/logic/PluginRegistry.h"
+#include "common/ResourcePaths.h"
+#include "common/PluginRegistry.h"
 #include "gui/logic/ProblemLog.h"
 #include "gui/logic/Workspace.h"
 #include "gui/widgets/MainWindow.h"

@@ -10,6 +10,7 @@ BOXES = [
     ("app/cli", "command line, Lua functions of the program", 0, 0),
     ("app/gui", "main window, documents, host logic", 1, 0),
     ("plugins/*", "tools: viewer, editors, plot maker, ...", 2, 0),
+    ("app/common", "resource folders, plugin registry", 1, 1),
     ("app/sdk", "reconsim_sdk: the one shared library", 2, 1),
     ("core/render", "VTK scene, images, plots, bone cut", 0, 2),
     ("core/geometry", "VTK: surrogate bones", 1, 2),
@@ -20,9 +21,11 @@ BOXES = [
     ("core/model", "model and evaluation: Eigen only", 1, 4),
 ]
 # Who may use whom (the arrow points at what is used); the core's order is the
-# same as the libraries' link lines in core/CMakeLists.txt.
+# same as the libraries' link lines in core/CMakeLists.txt. app/cli and app/sdk use
+# every core library; one arrow each into core stands for that (the NOTE).
 USES = [
-    ("app/cli", "core/render"), ("app/cli", "core/script"), ("app/cli", "core/plot"),
+    ("app/cli", "core/render"),
+    ("app/cli", "app/common"), ("app/gui", "app/common"), ("app/common", "app/sdk"),
     ("app/gui", "app/sdk"), ("plugins/*", "app/sdk"),
     ("app/sdk", "core/render"), ("app/sdk", "core/script"),
     ("core/render", "core/plot"), ("core/render", "core/surgery"),
@@ -31,6 +34,7 @@ USES = [
     ("core/plot", "core/model"),
 ]
 W, H, GAP_X, GAP_Y, MARGIN = 280, 60, 40, 45, 20
+NOTE = "app/cli and app/sdk may use every core library; arrows point at what is used"
 
 
 def centre(box):
@@ -41,7 +45,7 @@ def centre(box):
 def main():
     by_name = {b[0]: b for b in BOXES}
     width = MARGIN * 2 + 3 * W + 2 * GAP_X
-    height = MARGIN * 2 + 5 * H + 4 * GAP_Y
+    height = MARGIN * 3 + 5 * H + 4 * GAP_Y
     out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" '
            f'font-family="sans-serif" font-size="13">',
            '<defs><marker id="a" markerWidth="8" markerHeight="8" refX="7" refY="4" '
@@ -65,6 +69,7 @@ def main():
         out.append(f'<text x="{x + W / 2}" y="{y + 24}" text-anchor="middle" '
                    f'font-weight="bold">{name}</text>')
         out.append(f'<text x="{x + W / 2}" y="{y + 44}" text-anchor="middle">{what}</text>')
+    out.append(f'<text x="{MARGIN}" y="{height - MARGIN}" fill="#345">{NOTE}</text>')
     out.append("</svg>")
     target = pathlib.Path(__file__).resolve().parent.parent / "images" / "layers.svg"
     target.write_text("\n".join(out) + "\n")

@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -72,16 +71,7 @@ bool is_standard(const Include& i) {
          i.target.find('.') == std::string::npos;
 }
 
-// The includes that cross between app/cli and app/gui today; docs/architecture.md
-// names them, and the next step moves what they share where both can reach it.
-// Remove an entry when its include goes: the test then holds the rule for it.
-const std::set<std::string> kKnownCrossings = {
-    "app/cli/PluginsCommand.cpp -> gui/logic/PluginRegistry.h",
-    "app/gui/GuiMain.cpp -> cli/ResourcePaths.h",
-    "app/gui/logic/ProcedureExport.cpp -> cli/ResourcePaths.h",
-};
-
-std::vector<std::string> violations(const fs::path& root, bool allow_known_crossings) {
+std::vector<std::string> violations(const fs::path& root) {
   std::vector<std::string> found;
   const auto report = [&](const Include& i, const std::string& rule) {
     found.push_back(i.file + ":" + std::to_string(i.line) + ": includes " +
@@ -112,12 +102,19 @@ std::vector<std::string> violations(const fs::path& root, bool allow_known_cross
       report(i, "plugins include only the installed SDK headers, core and their own files");
     }
   }
-  for (const auto& [from, other] : {std::pair<std::string, std::string>{"app/cli", "gui/"},
-                                    {"app/gui", "cli/"}}) {
+  // What both programs use lives in app/common, which includes neither of them.
+  for (const auto& [from, others] :
+       {std::pair<std::string, std::vector<std::string>>{"app/cli", {"gui/"}},
+        {"app/gui", {"cli/"}},
+        {"app/common", {"cli/", "gui/"}}}) {
     for (const Include& i : includes_below(root, from)) {
-      if (!i.quoted || !starts_with(i.target, other)) continue;
-      if (allow_known_crossings && kKnownCrossings.count(i.file + " -> " + i.target)) continue;
-      report(i, "app/cli and app/gui do not include each other");
+      if (!i.quoted) continue;
+      for (const std::string& other : others) {
+        if (!starts_with(i.target, other)) continue;
+        report(i, from == "app/common"
+                      ? "app/common includes neither app/cli nor app/gui"
+                      : "app/cli and app/gui do not include each other");
+      }
     }
   }
   return found;
@@ -132,26 +129,13 @@ std::string joined(const std::vector<std::string>& lines) {
 TEST(DependencyRule, TheSourcesKeepIt) {
   const fs::path root = test::source_dir();
   ASSERT_GT(includes_below(root, "core").size(), 500u) << "the sources were not found";
-  const std::vector<std::string> found = violations(root, /*allow_known_crossings=*/true);
+  const std::vector<std::string> found = violations(root);
   EXPECT_TRUE(found.empty()) << joined(found);
-}
-
-TEST(DependencyRule, TheKnownCrossingsAreStillThere) {
-  // An entry of kKnownCrossings whose include went must leave the list, so that the
-  // rule holds for it from then on.
-  const std::vector<std::string> all = violations(test::source_dir(), false);
-  for (const std::string& crossing : kKnownCrossings) {
-    const std::string file = crossing.substr(0, crossing.find(" -> "));
-    const std::string target = crossing.substr(crossing.find(" -> ") + 4);
-    EXPECT_TRUE(std::any_of(all.begin(), all.end(), [&](const std::string& v) {
-      return starts_with(v, file + ":") && v.find("\"" + target + "\"") != std::string::npos;
-    })) << crossing << " no longer crosses: remove it from kKnownCrossings";
-  }
 }
 
 TEST(DependencyRule, FindsEachDeliberatelyBadIncludeWithItsLine) {
   const fs::path fixture = fs::path(test::fixture_dir()) / "dependency_rule";
-  const std::string found = joined(violations(fixture, false));
+  const std::string found = joined(violations(fixture));
   for (const char* expected :
        {"core/model/Bad.h:4: includes \"io/BoneFile.h\": core/model includes only",
         "core/model/Bad.h:5: includes <vtkNew.h>: core/model includes only",
@@ -159,11 +143,12 @@ TEST(DependencyRule, FindsEachDeliberatelyBadIncludeWithItsLine) {
         "core/io/Bad.cpp:3: includes \"cli/Commands.h\": core includes nothing from app/",
         "plugins/tool/Bad.cpp:3: includes \"gui/logic/DocumentSession.h\": plugins include only",
         "plugins/tool/Bad.cpp:4: includes \"../other_tool/Widget.h\": plugins include only",
-        "app/cli/Bad.cpp:2: includes \"gui/widgets/MainWindow.h\": app/cli and app/gui"}) {
+        "app/cli/Bad.cpp:2: includes \"gui/widgets/MainWindow.h\": app/cli and app/gui",
+        "app/common/Bad.cpp:2: includes \"cli/Commands.h\": app/common includes neither"}) {
     EXPECT_NE(found.find(expected), std::string::npos) << expected << "\nfound:\n" << found;
   }
   // And nothing else: the good includes beside them pass.
-  EXPECT_EQ(std::count(found.begin(), found.end(), '\n'), 7) << found;
+  EXPECT_EQ(std::count(found.begin(), found.end(), '\n'), 8) << found;
 }
 
 }  // namespace

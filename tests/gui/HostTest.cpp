@@ -18,7 +18,7 @@
 #include "GuiTestMain.h"
 #include "gui/logic/ActiveSession.h"
 #include "gui/logic/DocumentSession.h"
-#include "gui/logic/PluginRegistry.h"
+#include "common/PluginRegistry.h"
 #include "gui/logic/Workspace.h"
 #include "gui/widgets/LuaConsole.h"
 #include "gui/widgets/MainWindow.h"

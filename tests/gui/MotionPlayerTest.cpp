@@ -26,7 +26,7 @@
 #include "ToolTestSupport.h"
 #include "gui/logic/ActiveSession.h"
 #include "gui/logic/DocumentSession.h"
-#include "gui/logic/PluginRegistry.h"
+#include "common/PluginRegistry.h"
 #include "gui/widgets/MainWindow.h"
 #include "io/CoordinateMapping.h"
 #include "io/MotionFile.h"

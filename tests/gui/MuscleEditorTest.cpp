@@ -19,7 +19,7 @@
 #include "ToolTestSupport.h"
 #include "gui/logic/ActiveSession.h"
 #include "gui/logic/DocumentSession.h"
-#include "gui/logic/PluginRegistry.h"
+#include "common/PluginRegistry.h"
 #include "gui/widgets/MainWindow.h"
 #include "io/SegmentSurface.h"
 #include "model/MeshClosestPoint.h"

@@ -21,7 +21,7 @@
 #include "GuiTestMain.h"
 #include "ToolTestSupport.h"
 #include "gui/logic/DocumentSession.h"
-#include "gui/logic/PluginRegistry.h"
+#include "common/PluginRegistry.h"
 #include "gui/widgets/MainWindow.h"
 #include "model/Evaluation.h"
 #include "model/Kinematics.h"

@@ -27,7 +27,7 @@
 #include "ToolTestSupport.h"
 #include "gui/logic/ActiveSession.h"
 #include "gui/logic/DocumentSession.h"
-#include "gui/logic/PluginRegistry.h"
+#include "common/PluginRegistry.h"
 #include "gui/logic/Workspace.h"
 #include "gui/widgets/MainWindow.h"
 #include "model/Units.h"

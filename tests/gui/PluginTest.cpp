@@ -8,7 +8,7 @@
 
 #include "GuiTestMain.h"
 #include "gui/logic/DocumentSession.h"
-#include "gui/logic/PluginRegistry.h"
+#include "common/PluginRegistry.h"
 #include "gui/logic/ProblemLog.h"
 #include "gui/widgets/MainWindow.h"
 #include "gui/widgets/PluginsDialog.h"

@@ -2,7 +2,7 @@
 
 #include <QFileInfo>
 
-#include "cli/ResourcePaths.h"
+#include "common/ResourcePaths.h"
 #include "gui/logic/DocumentSession.h"
 #include "io/ModelWriter.h"
 

@@ -22,7 +22,7 @@
 #include "gui/logic/DocumentScript.h"
 #include "gui/logic/DocumentSession.h"
 #include "gui/logic/ProcedureExport.h"
-#include "gui/logic/PluginRegistry.h"
+#include "common/PluginRegistry.h"
 #include "gui/logic/ProblemLog.h"
 #include "gui/logic/Workspace.h"
 #include "gui/widgets/LuaConsole.h"

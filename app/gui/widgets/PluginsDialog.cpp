@@ -7,7 +7,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
-#include "gui/logic/PluginRegistry.h"
+#include "common/PluginRegistry.h"
 #include "gui/logic/ProblemLog.h"
 
 namespace reconsim::gui {

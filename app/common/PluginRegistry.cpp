@@ -1,4 +1,4 @@
-#include "gui/logic/PluginRegistry.h"
+#include "common/PluginRegistry.h"
 
 #include <QCoreApplication>
 #include <QDir>

@@ -1,4 +1,4 @@
-#include "cli/ResourcePaths.h"
+#include "common/ResourcePaths.h"
 
 #include <cstdlib>
 #include <filesystem>
