@@ -230,8 +230,8 @@ bool is_module_name(const std::string& name) {
   return true;
 }
 
-// Loads Lua text from `full` (a path the sandbox returned) as chunk "@shown", so
-// that errors name the file as the script named it.
+// Loads Lua text (never bytecode) from `full`, a path the sandbox returned; errors
+// in the chunk name that resolved path.
 int load_text_file(lua_State* L, const std::string& full) {
   return luaL_loadfilex(L, full.c_str(), "t");
 }
