@@ -47,7 +47,7 @@ include(GNUInstallDirs)
 # looks in <its folder>/../lib/reconsim/plugins, which is both.
 set(RECONSIM_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/reconsim/plugins CACHE INTERNAL "")
 set(RECONSIM_INSTALL_PLUGINDIR ${CMAKE_INSTALL_LIBDIR}/reconsim/plugins CACHE INTERNAL "")
-set(RECONSIM_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/reconsim)
+set(RECONSIM_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR})
 set(RECONSIM_SDK_API_VERSION 1.1)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
@@ -109,7 +109,7 @@ set_target_properties(reconsim PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INST
 # The installed SDK: headers, the library, and the CMake package.
 install(DIRECTORY sdk/reconsim DESTINATION ${RECONSIM_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 foreach(part model io surgery plot render script)
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/${part} DESTINATION ${RECONSIM_INSTALL_INCLUDEDIR}
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/${part} DESTINATION ${RECONSIM_INSTALL_INCLUDEDIR}/reconsim
           FILES_MATCHING PATTERN "*.h")
 endforeach()
 include(CMakePackageConfigHelpers)

@@ -7,7 +7,7 @@
 
 #include "cli/CommandLine.h"
 #ifdef RECONSIM_HAVE_RENDER
-#include "render/OsteotomyBones.h"
+#include "reconsim/render/OsteotomyBones.h"
 #endif
 #ifdef RECONSIM_HAVE_GUI
 #include "gui/GuiMain.h"

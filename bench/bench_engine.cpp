@@ -8,10 +8,10 @@
 #include <numeric>
 #include <random>
 
-#include "io/ModelReader.h"
-#include "model/Evaluation.h"
-#include "model/Sweep.h"
-#include "model/Units.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/model/Sweep.h"
+#include "reconsim/model/Units.h"
 
 namespace {
 

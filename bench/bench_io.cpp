@@ -12,13 +12,13 @@
 #include <sstream>
 #include <vector>
 
-#include "io/CoordinateMapping.h"
-#include "io/JointFileReader.h"
-#include "io/ModelReader.h"
-#include "io/MotionFile.h"
-#include "io/MuscleFileReader.h"
-#include "model/Kinematics.h"
-#include "model/MusclePath.h"
+#include "reconsim/io/CoordinateMapping.h"
+#include "reconsim/io/JointFileReader.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/io/MotionFile.h"
+#include "reconsim/io/MuscleFileReader.h"
+#include "reconsim/model/Kinematics.h"
+#include "reconsim/model/MusclePath.h"
 
 namespace {
 

@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "io/ModelReader.h"
-#include "model/Evaluation.h"
-#include "model/Units.h"
-#include "surgery/Operation.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/model/Units.h"
+#include "reconsim/surgery/Operation.h"
 
 namespace {
 

@@ -16,11 +16,11 @@
 #include <memory>
 #include <string>
 
-#include "io/ModelReader.h"
-#include "model/Units.h"
-#include "plot/PlotData.h"
-#include "render/PlotChart.h"
-#include "render/PrivateDisplay.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/model/Units.h"
+#include "reconsim/plot/PlotData.h"
+#include "reconsim/render/PlotChart.h"
+#include "reconsim/render/PrivateDisplay.h"
 
 namespace {
 

@@ -30,13 +30,13 @@
 #include <memory>
 #include <random>
 
-#include "io/ModelReader.h"
-#include "model/Evaluation.h"
-#include "render/BoneGeometry.h"
-#include "render/ImageWriter.h"
-#include "render/PrivateDisplay.h"
-#include "render/Render.h"
-#include "render/Scene.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/render/BoneGeometry.h"
+#include "reconsim/render/ImageWriter.h"
+#include "reconsim/render/PrivateDisplay.h"
+#include "reconsim/render/Render.h"
+#include "reconsim/render/Scene.h"
 
 namespace {
 

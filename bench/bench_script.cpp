@@ -7,9 +7,9 @@
 
 #include <filesystem>
 
-#include "io/ModelReader.h"
-#include "model/Evaluation.h"
-#include "script/ScriptRunner.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/script/ScriptRunner.h"
 
 namespace {
 

@@ -2,11 +2,11 @@
 #include <iostream>
 
 #include "cli/Commands.h"
-#include "io/BoneFile.h"
-#include "io/JointFileReader.h"
-#include "io/ModelReader.h"
-#include "io/MuscleFileReader.h"
-#include "io/ParseError.h"
+#include "reconsim/io/BoneFile.h"
+#include "reconsim/io/JointFileReader.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/io/MuscleFileReader.h"
+#include "reconsim/io/ParseError.h"
 
 namespace reconsim {
 

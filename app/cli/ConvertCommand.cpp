@@ -3,9 +3,9 @@
 #include <stdexcept>
 
 #include "cli/Commands.h"
-#include "io/ModelReader.h"
-#include "io/ModelWriter.h"
-#include "io/OsimWriter.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/io/ModelWriter.h"
+#include "reconsim/io/OsimWriter.h"
 
 namespace reconsim {
 

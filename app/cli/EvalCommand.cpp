@@ -5,9 +5,9 @@
 #include "cli/Commands.h"
 #include "cli/ModelArguments.h"
 #include "common/ResourcePaths.h"
-#include "io/ModelReader.h"
-#include "model/Evaluation.h"
-#include "model/Units.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/model/Units.h"
 
 namespace reconsim {
 

@@ -4,7 +4,7 @@
 #include "cli/ModelJson.h"
 #include "cli/RenamedOptions.h"
 #include "common/ResourcePaths.h"
-#include "io/ModelReader.h"
+#include "reconsim/io/ModelReader.h"
 
 namespace reconsim {
 

@@ -17,13 +17,13 @@
 #include "cli/LuaRenderFunctions.h"
 #include "cli/ModelArguments.h"
 #include "cli/MotionArguments.h"
-#include "io/CoordinateMapping.h"
-#include "io/AtomicFile.h"
-#include "io/MotionFile.h"
-#include "plot/MotionSeries.h"
-#include "script/LuaExtensions.h"
+#include "reconsim/io/CoordinateMapping.h"
+#include "reconsim/io/AtomicFile.h"
+#include "reconsim/io/MotionFile.h"
+#include "reconsim/plot/MotionSeries.h"
+#include "reconsim/script/LuaExtensions.h"
 #ifdef RECONSIM_HAVE_RENDER
-#include "render/PlotFiles.h"
+#include "reconsim/render/PlotFiles.h"
 #endif
 
 namespace reconsim {

@@ -13,11 +13,11 @@
 
 #include "cli/LuaRenderFunctions.h"
 #include "cli/ModelArguments.h"
-#include "model/NameSuggestion.h"
-#include "plot/PlotData.h"
-#include "render/PlotFiles.h"
-#include "script/CoordinateDirection.h"
-#include "script/LuaExtensions.h"
+#include "reconsim/model/NameSuggestion.h"
+#include "reconsim/plot/PlotData.h"
+#include "reconsim/render/PlotFiles.h"
+#include "reconsim/script/CoordinateDirection.h"
+#include "reconsim/script/LuaExtensions.h"
 
 namespace reconsim {
 

@@ -12,9 +12,9 @@
 
 #include "cli/LuaPlotFunctions.h"
 #include "cli/ModelArguments.h"
-#include "render/PrivateDisplay.h"
-#include "render/Render.h"
-#include "script/LuaExtensions.h"
+#include "reconsim/render/PrivateDisplay.h"
+#include "reconsim/render/Render.h"
+#include "reconsim/script/LuaExtensions.h"
 
 namespace reconsim {
 

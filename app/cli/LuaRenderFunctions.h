@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "script/LuaExtensions.h"
+#include "reconsim/script/LuaExtensions.h"
 
 namespace reconsim {
 

@@ -3,9 +3,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "io/TokenStream.h"
-#include "model/NameSuggestion.h"
-#include "model/Units.h"
+#include "reconsim/io/TokenStream.h"
+#include "reconsim/model/NameSuggestion.h"
+#include "reconsim/model/Units.h"
 
 namespace reconsim {
 

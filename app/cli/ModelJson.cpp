@@ -3,8 +3,8 @@
 #include <iomanip>
 
 #include "cli/ModelArguments.h"
-#include "io/JointFileReader.h"
-#include "model/Units.h"
+#include "reconsim/io/JointFileReader.h"
+#include "reconsim/model/Units.h"
 
 namespace reconsim {
 

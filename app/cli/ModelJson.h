@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
-#include "io/ModelReader.h"
+#include "reconsim/io/ModelReader.h"
 
 namespace reconsim {
 

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "io/CoordinateMapping.h"
-#include "io/MotionFile.h"
-#include "model/Model.h"
-#include "plot/MotionSeries.h"
-#include "plot/PlotData.h"
+#include "reconsim/io/CoordinateMapping.h"
+#include "reconsim/io/MotionFile.h"
+#include "reconsim/model/Model.h"
+#include "reconsim/plot/MotionSeries.h"
+#include "reconsim/plot/PlotData.h"
 
 namespace reconsim {
 

@@ -11,10 +11,10 @@
 #include "cli/MotionArguments.h"
 #include "cli/RenamedOptions.h"
 #include "common/ResourcePaths.h"
-#include "io/ModelReader.h"
-#include "io/AtomicFile.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/io/AtomicFile.h"
 #ifdef RECONSIM_HAVE_RENDER
-#include "render/PlotFiles.h"
+#include "reconsim/render/PlotFiles.h"
 #endif
 
 namespace reconsim {

@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "cli/Commands.h"
-#include "io/ParseError.h"
+#include "reconsim/io/ParseError.h"
 
 namespace reconsim {
 

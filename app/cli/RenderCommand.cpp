@@ -10,11 +10,11 @@
 #include "cli/MotionArguments.h"
 #include "cli/RenamedOptions.h"
 #include "common/ResourcePaths.h"
-#include "io/CoordinateMapping.h"
-#include "io/ModelReader.h"
-#include "io/MotionFile.h"
-#include "render/PoseSequence.h"
-#include "render/Render.h"
+#include "reconsim/io/CoordinateMapping.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/io/MotionFile.h"
+#include "reconsim/render/PoseSequence.h"
+#include "reconsim/render/Render.h"
 
 namespace reconsim {
 

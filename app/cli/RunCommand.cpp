@@ -3,7 +3,7 @@
 
 #include "cli/Commands.h"
 #include "common/ResourcePaths.h"
-#include "script/ScriptRunner.h"
+#include "reconsim/script/ScriptRunner.h"
 
 namespace reconsim {
 

@@ -5,12 +5,12 @@
 #include "cli/ModelArguments.h"
 #include "cli/RenamedOptions.h"
 #include "common/ResourcePaths.h"
-#include "io/Csv.h"
-#include "io/ModelReader.h"
-#include "io/NumberFormat.h"
-#include "model/Sweep.h"
-#include "plot/PlotData.h"
-#include "script/CoordinateDirection.h"
+#include "reconsim/io/Csv.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/io/NumberFormat.h"
+#include "reconsim/model/Sweep.h"
+#include "reconsim/plot/PlotData.h"
+#include "reconsim/script/CoordinateDirection.h"
 
 namespace reconsim {
 

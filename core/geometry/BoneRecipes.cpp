@@ -1,4 +1,4 @@
-#include "geometry/BoneRecipes.h"
+#include "reconsim/geometry/BoneRecipes.h"
 
 #include <cmath>
 #include <vector>

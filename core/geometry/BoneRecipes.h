@@ -7,8 +7,8 @@
 
 #include <string>
 
-#include "geometry/ImplicitShape.h"
-#include "geometry/SegmentLandmarks.h"
+#include "reconsim/geometry/ImplicitShape.h"
+#include "reconsim/geometry/SegmentLandmarks.h"
 
 namespace reconsim {
 

@@ -2,7 +2,7 @@
 # smooth closed meshes, and the surrogate bone surfaces of the shipped model.
 file(GLOB RECONSIM_GEOMETRY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(reconsim_geometry ${RECONSIM_GEOMETRY_SOURCES})
-target_include_directories(reconsim_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(reconsim_geometry PUBLIC ${RECONSIM_CORE_INCLUDE_DIR})
 target_link_libraries(reconsim_geometry
   PUBLIC reconsim_io
   PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore)

@@ -1,4 +1,4 @@
-#include "geometry/ImplicitShape.h"
+#include "reconsim/geometry/ImplicitShape.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>

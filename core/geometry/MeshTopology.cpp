@@ -1,4 +1,4 @@
-#include "geometry/MeshTopology.h"
+#include "reconsim/geometry/MeshTopology.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>

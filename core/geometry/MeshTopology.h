@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <string>
 
-#include "model/BoneMesh.h"
+#include "reconsim/model/BoneMesh.h"
 
 namespace reconsim {
 

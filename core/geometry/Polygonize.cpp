@@ -1,4 +1,4 @@
-#include "geometry/Polygonize.h"
+#include "reconsim/geometry/Polygonize.h"
 
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
@@ -19,7 +19,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "geometry/MeshTopology.h"
+#include "reconsim/geometry/MeshTopology.h"
 
 namespace reconsim {
 

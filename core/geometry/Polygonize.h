@@ -3,8 +3,8 @@
 // (windowed sinc), decimated (quadric error) to a target size, and given outward normals.
 #pragma once
 
-#include "geometry/ImplicitShape.h"
-#include "model/BoneMesh.h"
+#include "reconsim/geometry/ImplicitShape.h"
+#include "reconsim/model/BoneMesh.h"
 
 namespace reconsim {
 

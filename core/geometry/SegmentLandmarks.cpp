@@ -1,9 +1,9 @@
-#include "geometry/SegmentLandmarks.h"
+#include "reconsim/geometry/SegmentLandmarks.h"
 
 #include <stdexcept>
 
-#include "model/Kinematics.h"
-#include "model/State.h"
+#include "reconsim/model/Kinematics.h"
+#include "reconsim/model/State.h"
 
 namespace reconsim {
 

@@ -1,12 +1,12 @@
-#include "geometry/SurrogateBones.h"
+#include "reconsim/geometry/SurrogateBones.h"
 
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
 
-#include "geometry/BoneRecipes.h"
-#include "geometry/SegmentLandmarks.h"
-#include "io/BoneFile.h"
+#include "reconsim/geometry/BoneRecipes.h"
+#include "reconsim/geometry/SegmentLandmarks.h"
+#include "reconsim/io/BoneFile.h"
 
 namespace reconsim {
 

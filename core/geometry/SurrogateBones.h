@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "geometry/Polygonize.h"
-#include "model/BoneMesh.h"
-#include "model/Model.h"
+#include "reconsim/geometry/Polygonize.h"
+#include "reconsim/model/BoneMesh.h"
+#include "reconsim/model/Model.h"
 
 namespace reconsim {
 

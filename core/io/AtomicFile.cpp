@@ -1,4 +1,4 @@
-#include "io/AtomicFile.h"
+#include "reconsim/io/AtomicFile.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>

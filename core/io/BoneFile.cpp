@@ -1,4 +1,4 @@
-#include "io/BoneFile.h"
+#include "reconsim/io/BoneFile.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -19,8 +19,8 @@
 #include <system_error>
 #include <vector>
 
-#include "io/AtomicFile.h"
-#include "io/ParseError.h"
+#include "reconsim/io/AtomicFile.h"
+#include "reconsim/io/ParseError.h"
 
 namespace reconsim {
 

@@ -15,7 +15,7 @@
 #include <iosfwd>
 #include <string>
 
-#include "model/BoneMesh.h"
+#include "reconsim/model/BoneMesh.h"
 
 namespace reconsim {
 

@@ -1,4 +1,4 @@
-#include "io/CoordinateMapping.h"
+#include "reconsim/io/CoordinateMapping.h"
 
 #include <algorithm>
 #include <charconv>
@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "io/NumberFormat.h"
-#include "model/Units.h"
+#include "reconsim/io/NumberFormat.h"
+#include "reconsim/model/Units.h"
 
 namespace reconsim {
 

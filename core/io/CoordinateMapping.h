@@ -20,10 +20,10 @@
 #include <string>
 #include <vector>
 
-#include "io/MotionFile.h"
-#include "io/ParseError.h"
-#include "model/Model.h"
-#include "model/State.h"
+#include "reconsim/io/MotionFile.h"
+#include "reconsim/io/ParseError.h"
+#include "reconsim/model/Model.h"
+#include "reconsim/model/State.h"
 
 namespace reconsim {
 

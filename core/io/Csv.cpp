@@ -1,4 +1,4 @@
-#include "io/Csv.h"
+#include "reconsim/io/Csv.h"
 
 namespace reconsim {
 

@@ -1,4 +1,4 @@
-#include "io/Expression.h"
+#include "reconsim/io/Expression.h"
 
 #include <charconv>
 #include <cmath>

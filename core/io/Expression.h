@@ -19,7 +19,7 @@
 #include <optional>
 #include <string_view>
 
-#include "io/ParseError.h"
+#include "reconsim/io/ParseError.h"
 
 namespace reconsim {
 

@@ -1,12 +1,12 @@
-#include "io/JointFileReader.h"
+#include "reconsim/io/JointFileReader.h"
 
 #include <cmath>
 #include <map>
 #include <set>
 
-#include "io/NumberFormat.h"
-#include "io/TokenStream.h"
-#include "model/Units.h"
+#include "reconsim/io/NumberFormat.h"
+#include "reconsim/io/TokenStream.h"
+#include "reconsim/model/Units.h"
 
 namespace reconsim {
 

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "io/Preprocessor.h"
-#include "io/SimmDialect.h"
-#include "model/Model.h"
+#include "reconsim/io/Preprocessor.h"
+#include "reconsim/io/SimmDialect.h"
+#include "reconsim/model/Model.h"
 
 namespace reconsim {
 

@@ -1,12 +1,12 @@
-#include "io/ModelReader.h"
+#include "reconsim/io/ModelReader.h"
 
 #include <algorithm>
 #include <filesystem>
 
-#include "io/MuscleFileReader.h"
-#include "io/OsimReader.h"
-#include "io/ParseError.h"
-#include "io/Preprocessor.h"
+#include "reconsim/io/MuscleFileReader.h"
+#include "reconsim/io/OsimReader.h"
+#include "reconsim/io/ParseError.h"
+#include "reconsim/io/Preprocessor.h"
 
 namespace reconsim {
 

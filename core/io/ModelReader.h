@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "io/JointFileReader.h"
-#include "model/Model.h"
+#include "reconsim/io/JointFileReader.h"
+#include "reconsim/model/Model.h"
 
 namespace reconsim {
 

@@ -1,4 +1,4 @@
-#include "io/ModelWriter.h"
+#include "reconsim/io/ModelWriter.h"
 
 #include <filesystem>
 #include <fstream>
@@ -6,10 +6,10 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "io/BoneFile.h"
-#include "io/JointFileReader.h"
-#include "io/NumberFormat.h"
-#include "model/Units.h"
+#include "reconsim/io/BoneFile.h"
+#include "reconsim/io/JointFileReader.h"
+#include "reconsim/io/NumberFormat.h"
+#include "reconsim/model/Units.h"
 
 namespace reconsim {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "io/AtomicFile.h"  // write_file_atomically, which save_model uses, for its callers
-#include "model/Model.h"
+#include "reconsim/io/AtomicFile.h"  // write_file_atomically, which save_model uses, for its callers
+#include "reconsim/model/Model.h"
 
 namespace reconsim {
 

@@ -1,4 +1,4 @@
-#include "io/MotionFile.h"
+#include "reconsim/io/MotionFile.h"
 
 #include <algorithm>
 #include <cctype>
@@ -11,8 +11,8 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "io/AtomicFile.h"
-#include "io/ParseError.h"
+#include "reconsim/io/AtomicFile.h"
+#include "reconsim/io/ParseError.h"
 
 namespace reconsim {
 

@@ -1,12 +1,12 @@
-#include "io/MuscleFileReader.h"
+#include "reconsim/io/MuscleFileReader.h"
 
 #include <cmath>
 #include <map>
 #include <set>
 
-#include "io/NumberFormat.h"
-#include "io/TokenStream.h"
-#include "model/Units.h"
+#include "reconsim/io/NumberFormat.h"
+#include "reconsim/io/TokenStream.h"
+#include "reconsim/model/Units.h"
 
 namespace reconsim {
 

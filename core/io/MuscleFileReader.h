@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "io/JointFileReader.h"
-#include "io/Preprocessor.h"
-#include "model/Model.h"
+#include "reconsim/io/JointFileReader.h"
+#include "reconsim/io/Preprocessor.h"
+#include "reconsim/model/Model.h"
 
 namespace reconsim {
 

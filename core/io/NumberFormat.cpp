@@ -1,4 +1,4 @@
-#include "io/NumberFormat.h"
+#include "reconsim/io/NumberFormat.h"
 
 #include <charconv>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "io/OsimFrames.h"
+#include "reconsim/io/OsimFrames.h"
 
 #include <Eigen/Geometry>
 #include <cmath>

@@ -5,8 +5,8 @@
 
 #include <Eigen/Core>
 
-#include "model/Joint.h"
-#include "model/State.h"
+#include "reconsim/model/Joint.h"
+#include "reconsim/model/State.h"
 
 namespace reconsim::osim {
 

@@ -1,4 +1,4 @@
-#include "io/OsimFunctions.h"
+#include "reconsim/io/OsimFunctions.h"
 
 #include <cmath>
 #include <cstring>

@@ -23,8 +23,8 @@
 #include <optional>
 #include <pugixml.hpp>
 
-#include "io/OsimXml.h"
-#include "model/ScalarFunction.h"
+#include "reconsim/io/OsimXml.h"
+#include "reconsim/model/ScalarFunction.h"
 
 namespace reconsim::osim {
 

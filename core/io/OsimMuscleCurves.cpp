@@ -1,4 +1,4 @@
-#include "io/OsimMuscleCurves.h"
+#include "reconsim/io/OsimMuscleCurves.h"
 
 #include <cmath>
 #include <vector>

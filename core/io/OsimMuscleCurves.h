@@ -4,7 +4,7 @@
 // .osim reader; the analytic forms are public so tests can check the samples.
 #pragma once
 
-#include "model/ScalarFunction.h"
+#include "reconsim/model/ScalarFunction.h"
 
 namespace reconsim::osim {
 

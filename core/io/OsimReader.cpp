@@ -1,4 +1,4 @@
-#include "io/OsimReader.h"
+#include "reconsim/io/OsimReader.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -7,11 +7,11 @@
 #include <filesystem>
 #include <set>
 
-#include "io/OsimFrames.h"
-#include "io/OsimFunctions.h"
-#include "io/OsimMuscleCurves.h"
-#include "io/OsimXml.h"
-#include "io/ParseError.h"
+#include "reconsim/io/OsimFrames.h"
+#include "reconsim/io/OsimFunctions.h"
+#include "reconsim/io/OsimMuscleCurves.h"
+#include "reconsim/io/OsimXml.h"
+#include "reconsim/io/ParseError.h"
 
 namespace reconsim {
 

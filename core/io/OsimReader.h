@@ -37,7 +37,7 @@
 #include <string>
 #include <vector>
 
-#include "io/ModelReader.h"
+#include "reconsim/io/ModelReader.h"
 
 namespace reconsim {
 

@@ -1,4 +1,4 @@
-#include "io/OsimWriter.h"
+#include "reconsim/io/OsimWriter.h"
 
 #include <Eigen/Geometry>
 #include <filesystem>
@@ -8,11 +8,11 @@
 #include <stdexcept>
 #include <vector>
 
-#include "io/AtomicFile.h"
-#include "io/ModelWriter.h"
-#include "io/NumberFormat.h"
-#include "model/Kinematics.h"
-#include "model/State.h"
+#include "reconsim/io/AtomicFile.h"
+#include "reconsim/io/ModelWriter.h"
+#include "reconsim/io/NumberFormat.h"
+#include "reconsim/model/Kinematics.h"
+#include "reconsim/model/State.h"
 
 namespace reconsim {
 

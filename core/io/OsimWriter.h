@@ -29,7 +29,7 @@
 #include <ostream>
 #include <string>
 
-#include "model/Model.h"
+#include "reconsim/model/Model.h"
 
 namespace reconsim {
 

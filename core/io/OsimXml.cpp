@@ -1,4 +1,4 @@
-#include "io/OsimXml.h"
+#include "reconsim/io/OsimXml.h"
 
 #include <algorithm>
 #include <cerrno>

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "io/ParseError.h"
+#include "reconsim/io/ParseError.h"
 
 namespace reconsim::osim {
 

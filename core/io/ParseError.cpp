@@ -1,4 +1,4 @@
-#include "io/ParseError.h"
+#include "reconsim/io/ParseError.h"
 
 namespace reconsim {
 

@@ -1,4 +1,4 @@
-#include "io/Preprocessor.h"
+#include "reconsim/io/Preprocessor.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -12,7 +12,7 @@
 #include <sstream>
 #include <string_view>
 
-#include "io/Expression.h"
+#include "reconsim/io/Expression.h"
 
 namespace reconsim {
 

@@ -19,7 +19,7 @@
 #include <utility>
 #include <vector>
 
-#include "io/ParseError.h"
+#include "reconsim/io/ParseError.h"
 
 namespace reconsim {
 

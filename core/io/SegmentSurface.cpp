@@ -1,9 +1,9 @@
-#include "io/SegmentSurface.h"
+#include "reconsim/io/SegmentSurface.h"
 
 #include <filesystem>
 #include <stdexcept>
 
-#include "io/BoneFile.h"
+#include "reconsim/io/BoneFile.h"
 
 namespace reconsim {
 

@@ -1,4 +1,4 @@
-#include "io/TokenStream.h"
+#include "reconsim/io/TokenStream.h"
 
 #include <charconv>
 #include <cmath>

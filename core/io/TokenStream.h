@@ -5,8 +5,8 @@
 #include <utility>
 #include <vector>
 
-#include "io/ParseError.h"
-#include "io/Preprocessor.h"
+#include "reconsim/io/ParseError.h"
+#include "reconsim/io/Preprocessor.h"
 
 namespace reconsim {
 

@@ -1,9 +1,9 @@
-#include "model/Evaluation.h"
+#include "reconsim/model/Evaluation.h"
 
 #include <cstring>
 
-#include "model/Kinematics.h"
-#include "model/MusclePath.h"
+#include "reconsim/model/Kinematics.h"
+#include "reconsim/model/MusclePath.h"
 
 namespace reconsim {
 

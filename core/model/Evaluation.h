@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "model/Model.h"
-#include "model/State.h"
+#include "reconsim/model/Model.h"
+#include "reconsim/model/State.h"
 
 namespace reconsim {
 

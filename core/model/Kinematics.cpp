@@ -1,4 +1,4 @@
-#include "model/Kinematics.h"
+#include "reconsim/model/Kinematics.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>

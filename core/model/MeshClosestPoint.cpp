@@ -1,4 +1,4 @@
-#include "model/MeshClosestPoint.h"
+#include "reconsim/model/MeshClosestPoint.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>

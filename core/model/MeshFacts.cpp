@@ -1,4 +1,4 @@
-#include "model/MeshFacts.h"
+#include "reconsim/model/MeshFacts.h"
 
 #include <algorithm>
 #include <cstdint>

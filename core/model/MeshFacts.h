@@ -11,7 +11,7 @@
 #include <optional>
 #include <string>
 
-#include "model/BoneMesh.h"
+#include "reconsim/model/BoneMesh.h"
 
 namespace reconsim {
 

@@ -1,4 +1,4 @@
-#include "model/Model.h"
+#include "reconsim/model/Model.h"
 
 #include <algorithm>
 

@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "model/BoneMesh.h"
-#include "model/Coordinate.h"
-#include "model/Joint.h"
-#include "model/Muscle.h"
-#include "model/ScalarFunction.h"
-#include "model/Segment.h"
+#include "reconsim/model/BoneMesh.h"
+#include "reconsim/model/Coordinate.h"
+#include "reconsim/model/Joint.h"
+#include "reconsim/model/Muscle.h"
+#include "reconsim/model/ScalarFunction.h"
+#include "reconsim/model/Segment.h"
 
 namespace reconsim {
 

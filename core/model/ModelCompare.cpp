@@ -1,4 +1,4 @@
-#include "model/ModelCompare.h"
+#include "reconsim/model/ModelCompare.h"
 
 #include <cmath>
 #include <sstream>

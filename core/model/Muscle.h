@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "model/ScalarFunction.h"
+#include "reconsim/model/ScalarFunction.h"
 
 namespace reconsim {
 

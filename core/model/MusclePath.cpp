@@ -1,4 +1,4 @@
-#include "model/MusclePath.h"
+#include "reconsim/model/MusclePath.h"
 
 namespace reconsim {
 

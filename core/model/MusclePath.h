@@ -3,8 +3,8 @@
 
 #include <Eigen/Core>
 
-#include "model/Model.h"
-#include "model/State.h"
+#include "reconsim/model/Model.h"
+#include "reconsim/model/State.h"
 
 namespace reconsim {
 

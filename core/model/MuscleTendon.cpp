@@ -1,4 +1,4 @@
-#include "model/MuscleTendon.h"
+#include "reconsim/model/MuscleTendon.h"
 
 #include <algorithm>
 #include <cmath>

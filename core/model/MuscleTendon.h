@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "model/Model.h"
+#include "reconsim/model/Model.h"
 
 namespace reconsim {
 

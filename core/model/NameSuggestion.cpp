@@ -1,4 +1,4 @@
-#include "model/NameSuggestion.h"
+#include "reconsim/model/NameSuggestion.h"
 
 #include <algorithm>
 #include <cctype>

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "model/Model.h"
+#include "reconsim/model/Model.h"
 
 namespace reconsim {
 

@@ -1,4 +1,4 @@
-#include "model/ScalarFunction.h"
+#include "reconsim/model/ScalarFunction.h"
 
 #include <algorithm>
 #include <charconv>

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "model/MuscleTendon.h"
+#include "reconsim/model/MuscleTendon.h"
 
 namespace reconsim {
 

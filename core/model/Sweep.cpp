@@ -1,9 +1,9 @@
-#include "model/Sweep.h"
+#include "reconsim/model/Sweep.h"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "model/MusclePath.h"
+#include "reconsim/model/MusclePath.h"
 
 namespace reconsim {
 

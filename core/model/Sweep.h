@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "model/Evaluation.h"
-#include "model/Model.h"
-#include "model/State.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/model/Model.h"
+#include "reconsim/model/State.h"
 
 namespace reconsim {
 

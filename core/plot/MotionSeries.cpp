@@ -1,13 +1,13 @@
-#include "plot/MotionSeries.h"
+#include "reconsim/plot/MotionSeries.h"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "io/Csv.h"
-#include "io/NumberFormat.h"
-#include "model/Evaluation.h"
-#include "model/NameSuggestion.h"
-#include "plot/PlotData.h"
+#include "reconsim/io/Csv.h"
+#include "reconsim/io/NumberFormat.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/model/NameSuggestion.h"
+#include "reconsim/plot/PlotData.h"
 
 namespace reconsim {
 

@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "io/CoordinateMapping.h"
-#include "io/MotionFile.h"
-#include "model/Model.h"
-#include "model/State.h"
-#include "model/Sweep.h"
+#include "reconsim/io/CoordinateMapping.h"
+#include "reconsim/io/MotionFile.h"
+#include "reconsim/model/Model.h"
+#include "reconsim/model/State.h"
+#include "reconsim/model/Sweep.h"
 
 namespace reconsim {
 

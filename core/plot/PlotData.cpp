@@ -1,16 +1,16 @@
-#include "plot/PlotData.h"
+#include "reconsim/plot/PlotData.h"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
 
-#include "io/Csv.h"
-#include "io/NumberFormat.h"
-#include "model/Evaluation.h"
-#include "model/MusclePath.h"
-#include "model/NameSuggestion.h"
-#include "model/Units.h"
+#include "reconsim/io/Csv.h"
+#include "reconsim/io/NumberFormat.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/model/MusclePath.h"
+#include "reconsim/model/NameSuggestion.h"
+#include "reconsim/model/Units.h"
 
 namespace reconsim {
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "model/Model.h"
-#include "model/State.h"
-#include "model/Sweep.h"
+#include "reconsim/model/Model.h"
+#include "reconsim/model/State.h"
+#include "reconsim/model/Sweep.h"
 
 namespace reconsim {
 

@@ -1,4 +1,4 @@
-#include "plot/PlotLegend.h"
+#include "reconsim/plot/PlotLegend.h"
 
 #include <algorithm>
 #include <cmath>

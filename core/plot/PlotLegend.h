@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "plot/PlotData.h"
+#include "reconsim/plot/PlotData.h"
 
 namespace reconsim {
 

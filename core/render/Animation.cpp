@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "model/NameSuggestion.h"
-#include "render/PoseSequence.h"
-#include "render/Render.h"
-#include "render/Scene.h"
+#include "reconsim/model/NameSuggestion.h"
+#include "reconsim/render/PoseSequence.h"
+#include "reconsim/render/Render.h"
+#include "reconsim/render/Scene.h"
 
 namespace reconsim::render {
 

@@ -1,4 +1,4 @@
-#include "render/BoneCut.h"
+#include "reconsim/render/BoneCut.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
@@ -20,8 +20,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "model/MeshFacts.h"
-#include "render/BoneGeometry.h"
+#include "reconsim/model/MeshFacts.h"
+#include "reconsim/render/BoneGeometry.h"
 
 namespace reconsim::render {
 

@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "model/BoneMesh.h"
+#include "reconsim/model/BoneMesh.h"
 
 namespace reconsim::render {
 

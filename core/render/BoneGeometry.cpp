@@ -1,4 +1,4 @@
-#include "render/BoneGeometry.h"
+#include "reconsim/render/BoneGeometry.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
@@ -23,8 +23,8 @@
 #include <map>
 #include <mutex>
 
-#include "io/BoneFile.h"
-#include "io/ParseError.h"
+#include "reconsim/io/BoneFile.h"
+#include "reconsim/io/ParseError.h"
 
 namespace reconsim::render {
 

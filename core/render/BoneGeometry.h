@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "model/BoneMesh.h"
+#include "reconsim/model/BoneMesh.h"
 
 namespace reconsim::render {
 

@@ -3,7 +3,7 @@
 # command line and Lua; Scene.h is the VTK-level scene for the viewer.
 file(GLOB RECONSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(reconsim_render ${RECONSIM_RENDER_SOURCES})
-target_include_directories(reconsim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(reconsim_render PUBLIC ${RECONSIM_CORE_INCLUDE_DIR})
 target_link_libraries(reconsim_render
   PUBLIC reconsim_io reconsim_plot reconsim_surgery
   PRIVATE

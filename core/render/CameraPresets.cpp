@@ -1,4 +1,4 @@
-#include "render/CameraPresets.h"
+#include "reconsim/render/CameraPresets.h"
 
 #include <vtkCamera.h>
 #include <vtkMath.h>

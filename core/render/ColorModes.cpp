@@ -1,4 +1,4 @@
-#include "render/ColorModes.h"
+#include "reconsim/render/ColorModes.h"
 
 #include <algorithm>
 #include <cmath>

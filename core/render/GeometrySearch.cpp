@@ -1,4 +1,4 @@
-#include "render/GeometrySearch.h"
+#include "reconsim/render/GeometrySearch.h"
 
 #include <cstdlib>
 #include <filesystem>

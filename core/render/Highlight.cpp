@@ -1,9 +1,9 @@
-#include "render/Highlight.h"
+#include "reconsim/render/Highlight.h"
 
 #include <cstdlib>
 #include <stdexcept>
 
-#include "model/NameSuggestion.h"
+#include "reconsim/model/NameSuggestion.h"
 
 namespace reconsim::render {
 

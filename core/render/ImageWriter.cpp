@@ -1,4 +1,4 @@
-#include "render/ImageWriter.h"
+#include "reconsim/render/ImageWriter.h"
 
 #include <unistd.h>
 #include <vtkErrorCode.h>
@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "io/AtomicFile.h"
+#include "reconsim/io/AtomicFile.h"
 
 namespace reconsim::render {
 

@@ -1,4 +1,4 @@
-#include "render/OsteotomyBones.h"
+#include "reconsim/render/OsteotomyBones.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "io/BoneFile.h"
-#include "io/ParseError.h"
-#include "render/BoneCut.h"
-#include "render/BoneGeometry.h"
-#include "render/GeometrySearch.h"
+#include "reconsim/io/BoneFile.h"
+#include "reconsim/io/ParseError.h"
+#include "reconsim/render/BoneCut.h"
+#include "reconsim/render/BoneGeometry.h"
+#include "reconsim/render/GeometrySearch.h"
 
 namespace reconsim::render {
 

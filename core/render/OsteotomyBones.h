@@ -4,7 +4,7 @@
 
 #include <optional>
 
-#include "surgery/BoneCutter.h"
+#include "reconsim/surgery/BoneCutter.h"
 
 namespace reconsim::render {
 

@@ -1,4 +1,4 @@
-#include "render/PlotChart.h"
+#include "reconsim/render/PlotChart.h"
 
 #include <vtkAxis.h>
 #include <vtkBrush.h>

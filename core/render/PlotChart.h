@@ -9,8 +9,8 @@
 #include <memory>
 #include <optional>
 
-#include "plot/PlotData.h"
-#include "plot/PlotLegend.h"
+#include "reconsim/plot/PlotData.h"
+#include "reconsim/plot/PlotLegend.h"
 
 class vtkContextView;
 class vtkChartXY;

@@ -1,4 +1,4 @@
-#include "render/PlotFiles.h"
+#include "reconsim/render/PlotFiles.h"
 
 #include <vtkContextView.h>
 #include <vtkNew.h>
@@ -14,10 +14,10 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "io/AtomicFile.h"
-#include "render/ImageWriter.h"
-#include "render/PlotChart.h"
-#include "render/PrivateDisplay.h"
+#include "reconsim/io/AtomicFile.h"
+#include "reconsim/render/ImageWriter.h"
+#include "reconsim/render/PlotChart.h"
+#include "reconsim/render/PrivateDisplay.h"
 
 namespace reconsim::render {
 

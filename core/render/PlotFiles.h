@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "plot/PlotData.h"
+#include "reconsim/plot/PlotData.h"
 
 namespace reconsim::render {
 

@@ -1,6 +1,6 @@
 // render_pose_sequence (PoseSequence.h): one scene, updated per frame (only matrices and
 // muscle points change between frames); render_animation's sweeps come here too.
-#include "render/PoseSequence.h"
+#include "reconsim/render/PoseSequence.h"
 
 #include <vtkNew.h>
 #include <vtkOggTheoraWriter.h>
@@ -10,12 +10,12 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "io/AtomicFile.h"
-#include "model/Evaluation.h"
-#include "render/CameraPresets.h"
-#include "render/ImageWriter.h"
-#include "render/PrivateDisplay.h"
-#include "render/Scene.h"
+#include "reconsim/io/AtomicFile.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/render/CameraPresets.h"
+#include "reconsim/render/ImageWriter.h"
+#include "reconsim/render/PrivateDisplay.h"
+#include "reconsim/render/Scene.h"
 
 namespace reconsim::render {
 

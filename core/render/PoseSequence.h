@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "model/Model.h"
-#include "model/State.h"
-#include "render/Render.h"
+#include "reconsim/model/Model.h"
+#include "reconsim/model/State.h"
+#include "reconsim/render/Render.h"
 
 namespace reconsim::render {
 

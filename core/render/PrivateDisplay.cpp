@@ -1,4 +1,4 @@
-#include "render/PrivateDisplay.h"
+#include "reconsim/render/PrivateDisplay.h"
 
 #include <dlfcn.h>
 #include <fcntl.h>

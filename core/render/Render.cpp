@@ -1,12 +1,12 @@
-#include "render/Render.h"
+#include "reconsim/render/Render.h"
 
 #include <stdexcept>
 
-#include "model/Evaluation.h"
-#include "render/Highlight.h"
-#include "render/ImageWriter.h"
-#include "render/PrivateDisplay.h"
-#include "render/Scene.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/render/Highlight.h"
+#include "reconsim/render/ImageWriter.h"
+#include "reconsim/render/PrivateDisplay.h"
+#include "reconsim/render/Scene.h"
 
 namespace reconsim::render {
 

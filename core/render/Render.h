@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "model/Model.h"
-#include "model/State.h"
+#include "reconsim/model/Model.h"
+#include "reconsim/model/State.h"
 
 namespace reconsim::render {
 

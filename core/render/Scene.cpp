@@ -1,4 +1,4 @@
-#include "render/Scene.h"
+#include "reconsim/render/Scene.h"
 
 #include <vtkActor.h>
 #include <vtkCellArray.h>
@@ -26,11 +26,11 @@
 #include <cmath>
 #include <limits>
 
-#include "io/ParseError.h"
-#include "model/MusclePath.h"
-#include "render/BoneGeometry.h"
-#include "render/GeometrySearch.h"
-#include "render/Highlight.h"
+#include "reconsim/io/ParseError.h"
+#include "reconsim/model/MusclePath.h"
+#include "reconsim/render/BoneGeometry.h"
+#include "reconsim/render/GeometrySearch.h"
+#include "reconsim/render/Highlight.h"
 
 namespace reconsim::render {
 

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "model/Model.h"
-#include "model/State.h"
-#include "render/CameraPresets.h"
-#include "render/ColorModes.h"
-#include "render/Render.h"
+#include "reconsim/model/Model.h"
+#include "reconsim/model/State.h"
+#include "reconsim/render/CameraPresets.h"
+#include "reconsim/render/ColorModes.h"
+#include "reconsim/render/Render.h"
 
 class vtkActor;
 class vtkPolyData;

@@ -1,10 +1,10 @@
-#include "script/CoordinateDirection.h"
+#include "reconsim/script/CoordinateDirection.h"
 
 #include <stdexcept>
 
-#include "io/NumberFormat.h"
-#include "model/Evaluation.h"
-#include "model/Units.h"
+#include "reconsim/io/NumberFormat.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/model/Units.h"
 
 namespace reconsim {
 

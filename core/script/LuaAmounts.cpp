@@ -1,4 +1,4 @@
-#include "script/LuaAmounts.h"
+#include "reconsim/script/LuaAmounts.h"
 
 #include <lauxlib.h>
 #include <lua.h>
@@ -9,8 +9,8 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "io/NumberFormat.h"
-#include "model/Units.h"
+#include "reconsim/io/NumberFormat.h"
+#include "reconsim/model/Units.h"
 
 namespace reconsim::lua {
 

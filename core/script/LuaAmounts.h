@@ -11,7 +11,7 @@
 #include <optional>
 #include <string>
 
-#include "model/Model.h"
+#include "reconsim/model/Model.h"
 
 struct lua_State;
 

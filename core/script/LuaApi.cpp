@@ -1,18 +1,18 @@
-#include "script/LuaApi.h"
+#include "reconsim/script/LuaApi.h"
 
 #include <algorithm>
 #include <filesystem>
 #include <sstream>
 
-#include "io/ModelReader.h"
-#include "io/ModelWriter.h"
-#include "io/OsimWriter.h"
-#include "model/Sweep.h"
-#include "script/CoordinateDirection.h"
-#include "script/LuaBinding.h"
-#include "script/LuaExtensions.h"
-#include "script/LuaRunApi.h"
-#include "script/ScriptRunner.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/io/ModelWriter.h"
+#include "reconsim/io/OsimWriter.h"
+#include "reconsim/model/Sweep.h"
+#include "reconsim/script/CoordinateDirection.h"
+#include "reconsim/script/LuaBinding.h"
+#include "reconsim/script/LuaExtensions.h"
+#include "reconsim/script/LuaRunApi.h"
+#include "reconsim/script/ScriptRunner.h"
 
 namespace reconsim {
 namespace lua {

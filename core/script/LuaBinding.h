@@ -10,15 +10,15 @@
 #include <string>
 #include <vector>
 
-#include "io/NumberFormat.h"
-#include "model/Evaluation.h"
-#include "model/Kinematics.h"
-#include "model/NameSuggestion.h"
-#include "model/Units.h"
-#include "script/LuaExtensions.h"
-#include "script/LuaTableKeys.h"
-#include "surgery/ProcedureScript.h"
-#include "surgery/SurgerySession.h"
+#include "reconsim/io/NumberFormat.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/model/Kinematics.h"
+#include "reconsim/model/NameSuggestion.h"
+#include "reconsim/model/Units.h"
+#include "reconsim/script/LuaExtensions.h"
+#include "reconsim/script/LuaTableKeys.h"
+#include "reconsim/surgery/ProcedureScript.h"
+#include "reconsim/surgery/SurgerySession.h"
 
 namespace reconsim::lua {
 

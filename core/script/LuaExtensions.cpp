@@ -1,10 +1,10 @@
-#include "script/LuaExtensions.h"
+#include "reconsim/script/LuaExtensions.h"
 
 #include <algorithm>
 #include <filesystem>
 
-#include "script/LuaBinding.h"
-#include "script/ScriptRunner.h"
+#include "reconsim/script/LuaBinding.h"
+#include "reconsim/script/ScriptRunner.h"
 
 namespace reconsim {
 

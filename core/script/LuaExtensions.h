@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "script/LuaTableKeys.h"
+#include "reconsim/script/LuaTableKeys.h"
 
 namespace reconsim {
 

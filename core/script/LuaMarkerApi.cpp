@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "script/LuaBinding.h"
+#include "reconsim/script/LuaBinding.h"
 
 namespace reconsim::lua {
 

@@ -4,11 +4,11 @@
 #include <filesystem>
 #include <sstream>
 
-#include "io/AtomicFile.h"
-#include "io/Csv.h"
-#include "io/NumberFormat.h"
-#include "script/LuaBinding.h"
-#include "script/ScriptRunner.h"
+#include "reconsim/io/AtomicFile.h"
+#include "reconsim/io/Csv.h"
+#include "reconsim/io/NumberFormat.h"
+#include "reconsim/script/LuaBinding.h"
+#include "reconsim/script/ScriptRunner.h"
 
 namespace reconsim::lua {
 

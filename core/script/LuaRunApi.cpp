@@ -1,7 +1,7 @@
-#include "script/LuaRunApi.h"
+#include "reconsim/script/LuaRunApi.h"
 
-#include "script/LuaBinding.h"
-#include "script/ScriptRunner.h"
+#include "reconsim/script/LuaBinding.h"
+#include "reconsim/script/ScriptRunner.h"
 
 namespace reconsim {
 

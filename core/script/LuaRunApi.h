@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "surgery/Operation.h"
+#include "reconsim/surgery/Operation.h"
 
 struct lua_State;
 

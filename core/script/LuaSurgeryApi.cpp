@@ -5,12 +5,12 @@
 #include <filesystem>
 #include <sstream>
 
-#include "io/ModelWriter.h"
-#include "io/SegmentSurface.h"
-#include "script/LuaAmounts.h"
-#include "script/LuaBinding.h"
-#include "script/ScriptRunner.h"
-#include "surgery/AttachToBone.h"
+#include "reconsim/io/ModelWriter.h"
+#include "reconsim/io/SegmentSurface.h"
+#include "reconsim/script/LuaAmounts.h"
+#include "reconsim/script/LuaBinding.h"
+#include "reconsim/script/ScriptRunner.h"
+#include "reconsim/surgery/AttachToBone.h"
 
 namespace reconsim::lua {
 

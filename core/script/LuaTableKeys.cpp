@@ -1,4 +1,4 @@
-#include "script/LuaTableKeys.h"
+#include "reconsim/script/LuaTableKeys.h"
 
 #include <lauxlib.h>
 #include <lua.h>
@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "model/NameSuggestion.h"
+#include "reconsim/model/NameSuggestion.h"
 
 namespace reconsim {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "surgery/Operation.h"
-#include "surgery/ProcedureScript.h"
+#include "reconsim/surgery/Operation.h"
+#include "reconsim/surgery/ProcedureScript.h"
 
 namespace reconsim {
 

@@ -1,4 +1,4 @@
-#include "script/ScriptRunner.h"
+#include "reconsim/script/ScriptRunner.h"
 
 #include <lauxlib.h>
 #include <lua.h>
@@ -12,9 +12,9 @@
 #include <functional>
 #include <stdexcept>
 
-#include "script/LuaApi.h"
-#include "script/LuaExtensions.h"
-#include "script/LuaRunApi.h"
+#include "reconsim/script/LuaApi.h"
+#include "reconsim/script/LuaExtensions.h"
+#include "reconsim/script/LuaRunApi.h"
 
 namespace reconsim {
 

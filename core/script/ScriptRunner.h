@@ -7,8 +7,8 @@
 
 #include <string>
 
-#include "script/ScriptOptions.h"
-#include "script/ScriptSandbox.h"
+#include "reconsim/script/ScriptOptions.h"
+#include "reconsim/script/ScriptSandbox.h"
 
 namespace reconsim {
 

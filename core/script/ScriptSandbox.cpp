@@ -1,4 +1,4 @@
-#include "script/ScriptSandbox.h"
+#include "reconsim/script/ScriptSandbox.h"
 
 #include <climits>
 #include <filesystem>

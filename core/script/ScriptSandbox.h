@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "script/ScriptOptions.h"
+#include "reconsim/script/ScriptOptions.h"
 
 struct lua_State;
 

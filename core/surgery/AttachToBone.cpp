@@ -1,8 +1,8 @@
-#include "surgery/AttachToBone.h"
+#include "reconsim/surgery/AttachToBone.h"
 
 #include <stdexcept>
 
-#include "model/MeshClosestPoint.h"
+#include "reconsim/model/MeshClosestPoint.h"
 
 namespace reconsim {
 

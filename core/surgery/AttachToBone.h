@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "model/BoneMesh.h"
-#include "model/Model.h"
-#include "surgery/Operation.h"
+#include "reconsim/model/BoneMesh.h"
+#include "reconsim/model/Model.h"
+#include "reconsim/surgery/Operation.h"
 
 namespace reconsim {
 

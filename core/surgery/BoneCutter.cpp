@@ -1,4 +1,4 @@
-#include "surgery/BoneCutter.h"
+#include "reconsim/surgery/BoneCutter.h"
 
 #include <utility>
 

@@ -11,8 +11,8 @@
 #include <optional>
 #include <vector>
 
-#include "model/BoneMesh.h"
-#include "model/Model.h"
+#include "reconsim/model/BoneMesh.h"
+#include "reconsim/model/Model.h"
 
 namespace reconsim {
 

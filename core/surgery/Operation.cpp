@@ -1,4 +1,4 @@
-#include "surgery/Operation.h"
+#include "reconsim/surgery/Operation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +8,9 @@
 #include <stdexcept>
 #include <utility>
 
-#include "model/NameSuggestion.h"
-#include "model/Units.h"
-#include "surgery/Osteotomy.h"
+#include "reconsim/model/NameSuggestion.h"
+#include "reconsim/model/Units.h"
+#include "reconsim/surgery/Osteotomy.h"
 
 namespace reconsim {
 

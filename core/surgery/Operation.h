@@ -15,7 +15,7 @@
 #include <variant>
 #include <vector>
 
-#include "model/Model.h"
+#include "reconsim/model/Model.h"
 
 namespace reconsim {
 

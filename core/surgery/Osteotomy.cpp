@@ -1,4 +1,4 @@
-#include "surgery/Osteotomy.h"
+#include "reconsim/surgery/Osteotomy.h"
 
 #include <Eigen/Geometry>
 #include <cctype>
@@ -8,11 +8,11 @@
 #include <set>
 #include <stdexcept>
 
-#include "model/Kinematics.h"
-#include "model/MusclePath.h"
-#include "model/NameSuggestion.h"
-#include "model/MuscleTendon.h"
-#include "surgery/BoneCutter.h"
+#include "reconsim/model/Kinematics.h"
+#include "reconsim/model/MusclePath.h"
+#include "reconsim/model/NameSuggestion.h"
+#include "reconsim/model/MuscleTendon.h"
+#include "reconsim/surgery/BoneCutter.h"
 
 namespace reconsim {
 

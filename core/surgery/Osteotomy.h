@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "model/Model.h"
-#include "surgery/Operation.h"
+#include "reconsim/model/Model.h"
+#include "reconsim/surgery/Operation.h"
 
 namespace reconsim {
 

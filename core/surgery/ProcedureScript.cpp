@@ -1,8 +1,8 @@
-#include "surgery/ProcedureScript.h"
+#include "reconsim/surgery/ProcedureScript.h"
 
 #include <stdexcept>
 
-#include "surgery/Operation.h"
+#include "reconsim/surgery/Operation.h"
 
 namespace reconsim {
 

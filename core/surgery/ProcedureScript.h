@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "surgery/SurgerySession.h"
+#include "reconsim/surgery/SurgerySession.h"
 
 namespace reconsim {
 

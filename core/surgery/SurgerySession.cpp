@@ -1,4 +1,4 @@
-#include "surgery/SurgerySession.h"
+#include "reconsim/surgery/SurgerySession.h"
 
 #include <stdexcept>
 #include <utility>

@@ -6,8 +6,8 @@
 #include <variant>
 #include <vector>
 
-#include "model/Model.h"
-#include "surgery/Operation.h"
+#include "reconsim/model/Model.h"
+#include "reconsim/surgery/Operation.h"
 
 namespace reconsim {
 

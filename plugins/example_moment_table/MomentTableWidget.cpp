@@ -1,6 +1,6 @@
 #include "MomentTableWidget.h"
 
-#include <model/Evaluation.h>
+#include <reconsim/model/Evaluation.h>
 #include <reconsim/sdk/ModelSession.h>
 
 #include <QComboBox>

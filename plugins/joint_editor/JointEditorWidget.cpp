@@ -14,7 +14,7 @@
 #include <limits>
 
 #include "SplineView.h"
-#include "model/Units.h"
+#include "reconsim/model/Units.h"
 #include "reconsim/sdk/ModelSession.h"
 
 namespace reconsim::joint_editor {

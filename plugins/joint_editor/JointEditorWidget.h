@@ -11,7 +11,7 @@
 #include <array>
 #include <vector>
 
-#include "surgery/Operation.h"
+#include "reconsim/surgery/Operation.h"
 
 class QButtonGroup;
 class QComboBox;

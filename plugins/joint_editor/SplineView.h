@@ -18,7 +18,7 @@
 #include <QWidget>
 #include <optional>
 
-#include "model/ScalarFunction.h"
+#include "reconsim/model/ScalarFunction.h"
 
 namespace reconsim::joint_editor {
 

@@ -12,10 +12,10 @@
 #include <utility>
 #include <vector>
 
-#include "io/CoordinateMapping.h"
-#include "io/MotionFile.h"
-#include "model/Model.h"
-#include "model/State.h"
+#include "reconsim/io/CoordinateMapping.h"
+#include "reconsim/io/MotionFile.h"
+#include "reconsim/model/Model.h"
+#include "reconsim/model/State.h"
 
 namespace reconsim::motion_player {
 

@@ -15,11 +15,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "io/SegmentSurface.h"
-#include "model/MusclePath.h"
-#include "model/Units.h"
+#include "reconsim/io/SegmentSurface.h"
+#include "reconsim/model/MusclePath.h"
+#include "reconsim/model/Units.h"
 #include "reconsim/sdk/ModelSession.h"
-#include "surgery/AttachToBone.h"
+#include "reconsim/surgery/AttachToBone.h"
 
 namespace reconsim::muscle_editor {
 

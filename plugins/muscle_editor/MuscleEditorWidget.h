@@ -14,7 +14,7 @@
 #include <array>
 #include <vector>
 
-#include "surgery/Operation.h"
+#include "reconsim/surgery/Operation.h"
 
 class QComboBox;
 class QDoubleSpinBox;

@@ -1,7 +1,7 @@
 #include "OsteotomyAnalysis.h"
 
-#include "model/Evaluation.h"
-#include "surgery/Osteotomy.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/surgery/Osteotomy.h"
 
 namespace reconsim::osteotomy {
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "model/Model.h"
-#include "model/State.h"
-#include "surgery/Operation.h"
+#include "reconsim/model/Model.h"
+#include "reconsim/model/State.h"
+#include "reconsim/surgery/Operation.h"
 
 namespace reconsim::osteotomy {
 

@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "model/Kinematics.h"
-#include "model/State.h"
-#include "surgery/Osteotomy.h"
+#include "reconsim/model/Kinematics.h"
+#include "reconsim/model/State.h"
+#include "reconsim/surgery/Osteotomy.h"
 
 namespace reconsim::osteotomy {
 

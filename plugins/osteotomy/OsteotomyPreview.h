@@ -9,8 +9,8 @@
 #include <QWidget>
 #include <vector>
 
-#include "model/Model.h"
-#include "surgery/Operation.h"
+#include "reconsim/model/Model.h"
+#include "reconsim/surgery/Operation.h"
 
 namespace reconsim::osteotomy {
 

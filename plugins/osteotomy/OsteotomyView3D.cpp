@@ -29,10 +29,10 @@
 #include <limits>
 #include <stdexcept>
 
-#include "render/BoneCut.h"
-#include "render/BoneGeometry.h"
-#include "render/CameraPresets.h"
-#include "render/ColorModes.h"
+#include "reconsim/render/BoneCut.h"
+#include "reconsim/render/BoneGeometry.h"
+#include "reconsim/render/CameraPresets.h"
+#include "reconsim/render/ColorModes.h"
 
 namespace reconsim::osteotomy {
 

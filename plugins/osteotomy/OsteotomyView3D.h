@@ -22,7 +22,7 @@
 #include <optional>
 #include <vector>
 
-#include "model/BoneMesh.h"
+#include "reconsim/model/BoneMesh.h"
 
 class QLabel;
 class QToolButton;

@@ -18,13 +18,13 @@
 #include "OsteotomyAnalysis.h"
 #include "OsteotomyPreview.h"
 #include "OsteotomyView3D.h"
-#include "io/BoneFile.h"
-#include "io/SegmentSurface.h"
-#include "model/Evaluation.h"
-#include "model/Kinematics.h"
-#include "model/Units.h"
+#include "reconsim/io/BoneFile.h"
+#include "reconsim/io/SegmentSurface.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/model/Kinematics.h"
+#include "reconsim/model/Units.h"
 #include "reconsim/sdk/ModelSession.h"
-#include "surgery/Osteotomy.h"
+#include "reconsim/surgery/Osteotomy.h"
 
 namespace reconsim::osteotomy {
 

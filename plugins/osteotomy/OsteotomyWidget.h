@@ -18,7 +18,7 @@
 #include <array>
 #include <optional>
 
-#include "surgery/Operation.h"
+#include "reconsim/surgery/Operation.h"
 
 class QComboBox;
 class QLabel;

@@ -9,7 +9,7 @@
 #include <QWidget>
 #include <optional>
 
-#include "render/PlotChart.h"
+#include "reconsim/render/PlotChart.h"
 
 class QVTKOpenGLNativeWidget;
 class vtkGenericOpenGLRenderWindow;

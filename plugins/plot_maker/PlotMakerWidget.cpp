@@ -21,9 +21,9 @@
 #include "CurveReadout.h"
 #include "PlotChartView.h"
 #include "PlotSpecPanel.h"
-#include "model/Units.h"
+#include "reconsim/model/Units.h"
 #include "reconsim/sdk/ModelSession.h"
-#include "render/PlotFiles.h"
+#include "reconsim/render/PlotFiles.h"
 
 namespace reconsim::plot_maker {
 

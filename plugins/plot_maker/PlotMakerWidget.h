@@ -17,7 +17,7 @@
 #include <optional>
 #include <vector>
 
-#include "plot/PlotData.h"
+#include "reconsim/plot/PlotData.h"
 
 class QLabel;
 class QLineEdit;

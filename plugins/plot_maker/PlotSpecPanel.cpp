@@ -10,7 +10,7 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
-#include "model/Units.h"
+#include "reconsim/model/Units.h"
 
 namespace reconsim::plot_maker {
 

@@ -13,7 +13,7 @@
 #include <set>
 #include <string>
 
-#include "plot/PlotData.h"
+#include "reconsim/plot/PlotData.h"
 
 class QCheckBox;
 class QComboBox;

@@ -6,7 +6,7 @@
 #include <QSlider>
 #include <cmath>
 
-#include "model/Units.h"
+#include "reconsim/model/Units.h"
 #include "reconsim/sdk/ModelSession.h"
 
 namespace reconsim::viewer {

@@ -26,10 +26,10 @@
 #include <cmath>
 
 #include "CoordinatePanel.h"
-#include "model/MusclePath.h"
-#include "model/Units.h"
+#include "reconsim/model/MusclePath.h"
+#include "reconsim/model/Units.h"
 #include "reconsim/sdk/ModelSession.h"
-#include "render/Scene.h"
+#include "reconsim/render/Scene.h"
 
 namespace reconsim::viewer {
 

@@ -19,7 +19,7 @@
 #include <map>
 #include <memory>
 
-#include "render/Render.h"
+#include "reconsim/render/Render.h"
 
 class QComboBox;
 class QCheckBox;

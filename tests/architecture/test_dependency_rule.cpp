@@ -51,11 +51,13 @@ bool starts_with(const std::string& text, const std::string& prefix) {
   return text.rfind(prefix, 0) == 0;
 }
 
-// Our own folders an include can name, and the layers above core.
-const std::vector<std::string> kCoreFolders = {"model/", "io/",     "surgery/", "plot/",
-                                               "script/", "render/", "geometry/"};
-const std::vector<std::string> kAboveCore = {"app/", "cli/", "gui/", "sdk/", "reconsim/",
-                                             "plugins/"};
+// Our own folders an include can name, and the layers above core. Core headers are
+// named as installed: "reconsim/<part>/Name.h".
+const std::vector<std::string> kCoreFolders = {
+    "reconsim/model/",  "reconsim/io/",     "reconsim/surgery/", "reconsim/plot/",
+    "reconsim/script/", "reconsim/render/", "reconsim/geometry/"};
+const std::vector<std::string> kAboveCore = {"app/", "cli/", "gui/", "common/", "sdk/",
+                                             "reconsim/sdk/", "plugins/"};
 
 bool names_core(const std::string& target) {
   return std::any_of(kCoreFolders.begin(), kCoreFolders.end(),
@@ -79,7 +81,7 @@ std::vector<std::string> violations(const fs::path& root) {
   };
   for (const Include& i : includes_below(root, "core")) {
     const bool in_model = starts_with(i.file, "core/model/");
-    if (in_model && !(i.quoted ? starts_with(i.target, "model/")
+    if (in_model && !(i.quoted ? starts_with(i.target, "reconsim/model/")
                                : starts_with(i.target, "Eigen/") || is_standard(i))) {
       report(i, "core/model includes only core/model, Eigen and the standard library");
       continue;
@@ -137,7 +139,7 @@ TEST(DependencyRule, FindsEachDeliberatelyBadIncludeWithItsLine) {
   const fs::path fixture = fs::path(test::fixture_dir()) / "dependency_rule";
   const std::string found = joined(violations(fixture));
   for (const char* expected :
-       {"core/model/Bad.h:4: includes \"io/BoneFile.h\": core/model includes only",
+       {"core/model/Bad.h:4: includes \"reconsim/io/BoneFile.h\": core/model includes only",
         "core/model/Bad.h:5: includes <vtkNew.h>: core/model includes only",
         "core/io/Bad.cpp:1: includes <QString>: core includes no Qt",
         "core/io/Bad.cpp:3: includes \"cli/Commands.h\": core includes nothing from app/",

@@ -11,7 +11,7 @@
 
 #include "cli/CommandLine.h"
 #include "common/TestPaths.h"
-#include "script/LuaTableKeys.h"
+#include "reconsim/script/LuaTableKeys.h"
 
 namespace reconsim {
 namespace {

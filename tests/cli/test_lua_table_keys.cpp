@@ -14,8 +14,8 @@
 
 #include "cli/CommandLine.h"
 #include "common/TestPaths.h"
-#include "script/LuaTableKeys.h"
-#include "script/ScriptRunner.h"
+#include "reconsim/script/LuaTableKeys.h"
+#include "reconsim/script/ScriptRunner.h"
 
 namespace reconsim {
 namespace {

@@ -11,10 +11,10 @@
 #include <sstream>
 
 #include "common/TestPaths.h"
-#include "io/CoordinateMapping.h"
-#include "io/ModelReader.h"
-#include "io/MotionFile.h"
-#include "plot/MotionSeries.h"
+#include "reconsim/io/CoordinateMapping.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/io/MotionFile.h"
+#include "reconsim/plot/MotionSeries.h"
 
 namespace reconsim {
 namespace {

@@ -11,8 +11,8 @@
 #include <string>
 
 #include "common/TestPaths.h"
-#include "io/ModelReader.h"
-#include "io/OsimReader.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/io/OsimReader.h"
 
 namespace reconsim {
 namespace {

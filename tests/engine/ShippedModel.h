@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "common/TestPaths.h"
-#include "io/ModelReader.h"
-#include "model/Evaluation.h"
-#include "model/Units.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/model/Units.h"
 
 namespace reconsim::test {
 

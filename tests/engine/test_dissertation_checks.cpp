@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/ShippedModel.h"
-#include "model/Sweep.h"
+#include "reconsim/model/Sweep.h"
 
 namespace reconsim {
 namespace {

@@ -12,12 +12,12 @@
 #include <vector>
 
 #include "engine/ShippedModel.h"
-#include "model/Kinematics.h"
-#include "model/ModelCompare.h"
-#include "model/MusclePath.h"
-#include "model/MuscleTendon.h"
-#include "model/Sweep.h"
-#include "model/Units.h"
+#include "reconsim/model/Kinematics.h"
+#include "reconsim/model/ModelCompare.h"
+#include "reconsim/model/MusclePath.h"
+#include "reconsim/model/MuscleTendon.h"
+#include "reconsim/model/Sweep.h"
+#include "reconsim/model/Units.h"
 
 // ---------------------------------------------------------------------------
 // Counting heap allocations: the global operator new of this test program counts

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "engine/ShippedModel.h"
-#include "model/Kinematics.h"
-#include "model/MusclePath.h"
-#include "model/Units.h"
+#include "reconsim/model/Kinematics.h"
+#include "reconsim/model/MusclePath.h"
+#include "reconsim/model/Units.h"
 
 namespace reconsim {
 namespace {

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "engine/ShippedModel.h"
-#include "model/Kinematics.h"
-#include "model/MusclePath.h"
+#include "reconsim/model/Kinematics.h"
+#include "reconsim/model/MusclePath.h"
 
 namespace reconsim {
 namespace {

@@ -8,7 +8,7 @@
 #include <limits>
 #include <vector>
 
-#include "model/BoneMesh.h"
+#include "reconsim/model/BoneMesh.h"
 
 namespace reconsim::test {
 

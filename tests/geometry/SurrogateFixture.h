@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "common/TestPaths.h"
-#include "geometry/SurrogateBones.h"
-#include "io/BoneFile.h"
-#include "io/ModelReader.h"
+#include "reconsim/geometry/SurrogateBones.h"
+#include "reconsim/io/BoneFile.h"
+#include "reconsim/io/ModelReader.h"
 
 namespace reconsim::test {
 

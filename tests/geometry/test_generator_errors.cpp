@@ -9,7 +9,7 @@
 #include <iterator>
 
 #include "SurrogateFixture.h"
-#include "geometry/SegmentLandmarks.h"
+#include "reconsim/geometry/SegmentLandmarks.h"
 
 namespace reconsim {
 namespace {

@@ -3,7 +3,7 @@
 #include <Eigen/LU>
 #include <cmath>
 
-#include "geometry/ImplicitShape.h"
+#include "reconsim/geometry/ImplicitShape.h"
 
 namespace reconsim {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "geometry/MeshTopology.h"
-#include "geometry/Polygonize.h"
+#include "reconsim/geometry/MeshTopology.h"
+#include "reconsim/geometry/Polygonize.h"
 
 namespace reconsim {
 namespace {

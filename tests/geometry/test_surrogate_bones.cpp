@@ -11,11 +11,11 @@
 
 #include "MeshMeasures.h"
 #include "SurrogateFixture.h"
-#include "geometry/BoneRecipes.h"
-#include "geometry/MeshTopology.h"
-#include "geometry/SegmentLandmarks.h"
-#include "io/BoneFile.h"
-#include "io/ModelReader.h"
+#include "reconsim/geometry/BoneRecipes.h"
+#include "reconsim/geometry/MeshTopology.h"
+#include "reconsim/geometry/SegmentLandmarks.h"
+#include "reconsim/io/BoneFile.h"
+#include "reconsim/io/ModelReader.h"
 
 namespace reconsim {
 namespace {

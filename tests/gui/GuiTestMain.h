@@ -13,8 +13,8 @@
 #include <memory>
 
 #include "gui/GuiMain.h"
-#include "render/OsteotomyBones.h"
-#include "render/PrivateDisplay.h"
+#include "reconsim/render/OsteotomyBones.h"
+#include "reconsim/render/PrivateDisplay.h"
 
 namespace reconsim::gui::testing {
 

@@ -17,9 +17,9 @@
 #include "gui/logic/DocumentSession.h"
 #include "common/PluginRegistry.h"
 #include "gui/widgets/MainWindow.h"
-#include "model/Evaluation.h"
-#include "model/ModelCompare.h"
-#include "model/Units.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/model/ModelCompare.h"
+#include "reconsim/model/Units.h"
 
 using namespace reconsim;
 using namespace reconsim::gui;

@@ -28,10 +28,10 @@
 #include "gui/logic/DocumentSession.h"
 #include "common/PluginRegistry.h"
 #include "gui/widgets/MainWindow.h"
-#include "io/CoordinateMapping.h"
-#include "io/MotionFile.h"
-#include "model/State.h"
-#include "model/Units.h"
+#include "reconsim/io/CoordinateMapping.h"
+#include "reconsim/io/MotionFile.h"
+#include "reconsim/model/State.h"
+#include "reconsim/model/Units.h"
 
 using namespace reconsim;
 using namespace reconsim::gui;

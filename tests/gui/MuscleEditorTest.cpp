@@ -21,11 +21,11 @@
 #include "gui/logic/DocumentSession.h"
 #include "common/PluginRegistry.h"
 #include "gui/widgets/MainWindow.h"
-#include "io/SegmentSurface.h"
-#include "model/MeshClosestPoint.h"
-#include "model/ModelCompare.h"
-#include "model/MusclePath.h"
-#include "model/Units.h"
+#include "reconsim/io/SegmentSurface.h"
+#include "reconsim/model/MeshClosestPoint.h"
+#include "reconsim/model/ModelCompare.h"
+#include "reconsim/model/MusclePath.h"
+#include "reconsim/model/Units.h"
 
 using namespace reconsim;
 using namespace reconsim::gui;

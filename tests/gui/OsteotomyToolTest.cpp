@@ -23,11 +23,11 @@
 #include "gui/logic/DocumentSession.h"
 #include "common/PluginRegistry.h"
 #include "gui/widgets/MainWindow.h"
-#include "model/Evaluation.h"
-#include "model/Kinematics.h"
-#include "model/ModelCompare.h"
-#include "model/Units.h"
-#include "surgery/Operation.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/model/Kinematics.h"
+#include "reconsim/model/ModelCompare.h"
+#include "reconsim/model/Units.h"
+#include "reconsim/surgery/Operation.h"
 
 using namespace reconsim;
 using namespace reconsim::gui;

@@ -30,8 +30,8 @@
 #include "common/PluginRegistry.h"
 #include "gui/logic/Workspace.h"
 #include "gui/widgets/MainWindow.h"
-#include "model/Units.h"
-#include "plot/PlotData.h"
+#include "reconsim/model/Units.h"
+#include "reconsim/plot/PlotData.h"
 
 using namespace reconsim;
 using namespace reconsim::gui;

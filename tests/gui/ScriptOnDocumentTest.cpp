@@ -20,8 +20,8 @@
 #include "common/PluginRegistry.h"
 #include "gui/widgets/LuaConsole.h"
 #include "gui/widgets/MainWindow.h"
-#include "io/ModelReader.h"
-#include "model/Units.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/model/Units.h"
 
 using namespace reconsim;
 using namespace reconsim::gui;

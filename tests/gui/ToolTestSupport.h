@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "model/Model.h"
-#include "model/ModelCompare.h"
+#include "reconsim/model/Model.h"
+#include "reconsim/model/ModelCompare.h"
 
 namespace reconsim::gui::testing {
 

@@ -23,9 +23,9 @@
 #include "gui/logic/DocumentSession.h"
 #include "common/PluginRegistry.h"
 #include "gui/widgets/MainWindow.h"
-#include "model/Units.h"
-#include "surgery/Operation.h"
-#include "plot/PlotData.h"
+#include "reconsim/model/Units.h"
+#include "reconsim/surgery/Operation.h"
+#include "reconsim/plot/PlotData.h"
 
 using namespace reconsim;
 using namespace reconsim::gui;

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "common/TestPaths.h"
-#include "io/AtomicFile.h"
+#include "reconsim/io/AtomicFile.h"
 
 namespace reconsim {
 namespace {

@@ -11,8 +11,8 @@
 #include <string>
 
 #include "common/TestPaths.h"
-#include "io/BoneFile.h"
-#include "io/ParseError.h"
+#include "reconsim/io/BoneFile.h"
+#include "reconsim/io/ParseError.h"
 
 namespace reconsim {
 namespace {

@@ -1,7 +1,7 @@
 // CSV fields (io/Csv.h), the one quoting of every CSV ReconSim writes.
 #include <gtest/gtest.h>
 
-#include "io/Csv.h"
+#include "reconsim/io/Csv.h"
 
 namespace reconsim {
 namespace {

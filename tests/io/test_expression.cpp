@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "io/Expression.h"
+#include "reconsim/io/Expression.h"
 
 namespace reconsim {
 namespace {

@@ -17,9 +17,9 @@
 #include <vector>
 
 #include "common/TestPaths.h"
-#include "io/BoneFile.h"
-#include "io/ModelReader.h"
-#include "io/ParseError.h"
+#include "reconsim/io/BoneFile.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/io/ParseError.h"
 
 namespace reconsim {
 namespace {

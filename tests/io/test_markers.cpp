@@ -11,13 +11,13 @@
 #include <string>
 
 #include "common/TestPaths.h"
-#include "io/JointFileReader.h"
-#include "io/ModelReader.h"
-#include "io/ModelWriter.h"
-#include "io/ParseError.h"
-#include "io/Preprocessor.h"
-#include "io/SegmentSurface.h"
-#include "model/ModelCompare.h"
+#include "reconsim/io/JointFileReader.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/io/ModelWriter.h"
+#include "reconsim/io/ParseError.h"
+#include "reconsim/io/Preprocessor.h"
+#include "reconsim/io/SegmentSurface.h"
+#include "reconsim/model/ModelCompare.h"
 
 namespace reconsim {
 namespace {

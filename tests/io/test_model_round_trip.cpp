@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "common/TestPaths.h"
-#include "io/ModelReader.h"
-#include "io/ModelWriter.h"
-#include "model/ModelCompare.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/io/ModelWriter.h"
+#include "reconsim/model/ModelCompare.h"
 
 namespace reconsim {
 namespace {

@@ -15,11 +15,11 @@
 
 #include "common/TestPaths.h"
 #include "engine/ShippedModel.h"
-#include "io/CoordinateMapping.h"
-#include "io/MotionFile.h"
-#include "io/NumberFormat.h"
-#include "io/ParseError.h"
-#include "model/Units.h"
+#include "reconsim/io/CoordinateMapping.h"
+#include "reconsim/io/MotionFile.h"
+#include "reconsim/io/NumberFormat.h"
+#include "reconsim/io/ParseError.h"
+#include "reconsim/model/Units.h"
 
 namespace reconsim {
 namespace {

@@ -12,12 +12,12 @@
 #include <vector>
 
 #include "common/TestPaths.h"
-#include "io/ModelReader.h"
-#include "io/ModelWriter.h"
-#include "io/OsimReader.h"
-#include "model/Kinematics.h"
-#include "model/MusclePath.h"
-#include "model/Units.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/io/ModelWriter.h"
+#include "reconsim/io/OsimReader.h"
+#include "reconsim/model/Kinematics.h"
+#include "reconsim/model/MusclePath.h"
+#include "reconsim/model/Units.h"
 
 namespace reconsim {
 namespace {

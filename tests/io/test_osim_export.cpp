@@ -13,11 +13,11 @@
 #include <vector>
 
 #include "common/TestPaths.h"
-#include "io/ModelReader.h"
-#include "io/OsimReader.h"
-#include "io/OsimWriter.h"
-#include "model/Kinematics.h"
-#include "model/MusclePath.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/io/OsimReader.h"
+#include "reconsim/io/OsimWriter.h"
+#include "reconsim/model/Kinematics.h"
+#include "reconsim/model/MusclePath.h"
 
 namespace reconsim {
 namespace {

@@ -20,11 +20,11 @@
 #include <vector>
 
 #include "common/TestPaths.h"
-#include "io/OsimMuscleCurves.h"
-#include "io/OsimReader.h"
-#include "io/ParseError.h"
-#include "model/Kinematics.h"
-#include "model/MusclePath.h"
+#include "reconsim/io/OsimMuscleCurves.h"
+#include "reconsim/io/OsimReader.h"
+#include "reconsim/io/ParseError.h"
+#include "reconsim/model/Kinematics.h"
+#include "reconsim/model/MusclePath.h"
 
 namespace reconsim {
 namespace {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "io/Preprocessor.h"
+#include "reconsim/io/Preprocessor.h"
 
 namespace reconsim {
 namespace {

@@ -7,11 +7,11 @@
 
 #include "common/AppendixA.h"
 #include "common/TestPaths.h"
-#include "io/ModelReader.h"
-#include "model/Kinematics.h"
-#include "model/ModelCompare.h"
-#include "model/MusclePath.h"
-#include "model/Units.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/model/Kinematics.h"
+#include "reconsim/model/ModelCompare.h"
+#include "reconsim/model/MusclePath.h"
+#include "reconsim/model/Units.h"
 
 namespace reconsim {
 namespace {

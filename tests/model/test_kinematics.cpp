@@ -3,9 +3,9 @@
 
 #include <Eigen/Geometry>
 
-#include "model/Kinematics.h"
-#include "model/MusclePath.h"
-#include "model/Units.h"
+#include "reconsim/model/Kinematics.h"
+#include "reconsim/model/MusclePath.h"
+#include "reconsim/model/Units.h"
 
 namespace reconsim {
 namespace {

@@ -8,8 +8,8 @@
 #include <random>
 #include <stdexcept>
 
-#include "model/MeshClosestPoint.h"
-#include "model/Units.h"
+#include "reconsim/model/MeshClosestPoint.h"
+#include "reconsim/model/Units.h"
 
 namespace reconsim {
 namespace {

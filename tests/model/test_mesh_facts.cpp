@@ -11,7 +11,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "model/MeshFacts.h"
+#include "reconsim/model/MeshFacts.h"
 
 namespace reconsim {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "model/ModelCompare.h"
+#include "reconsim/model/ModelCompare.h"
 
 namespace reconsim {
 namespace {

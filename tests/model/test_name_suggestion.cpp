@@ -2,7 +2,7 @@
 // that names are case-sensitive when only the case differs.
 #include <gtest/gtest.h>
 
-#include "model/NameSuggestion.h"
+#include "reconsim/model/NameSuggestion.h"
 
 namespace reconsim {
 namespace {

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "model/ScalarFunction.h"
+#include "reconsim/model/ScalarFunction.h"
 
 // Counts global allocations so a test can prove value() does not allocate. Replacing the global
 // operator new affects the whole test binary; it only forwards to malloc and counts. noinline

@@ -4,7 +4,7 @@
 
 #include <memory>
 
-#include "render/PrivateDisplay.h"
+#include "reconsim/render/PrivateDisplay.h"
 
 namespace {
 

@@ -14,13 +14,13 @@
 #include <vector>
 
 #include "engine/ShippedModel.h"
-#include "io/CoordinateMapping.h"
-#include "io/MotionFile.h"
-#include "io/NumberFormat.h"
-#include "model/Evaluation.h"
-#include "model/MusclePath.h"
-#include "model/Units.h"
-#include "plot/MotionSeries.h"
+#include "reconsim/io/CoordinateMapping.h"
+#include "reconsim/io/MotionFile.h"
+#include "reconsim/io/NumberFormat.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/model/MusclePath.h"
+#include "reconsim/model/Units.h"
+#include "reconsim/plot/MotionSeries.h"
 
 namespace reconsim {
 namespace {

@@ -12,11 +12,11 @@
 #include <vector>
 
 #include "engine/ShippedModel.h"
-#include "model/Evaluation.h"
-#include "model/MusclePath.h"
-#include "model/Sweep.h"
-#include "model/Units.h"
-#include "plot/PlotData.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/model/MusclePath.h"
+#include "reconsim/model/Sweep.h"
+#include "reconsim/model/Units.h"
+#include "reconsim/plot/PlotData.h"
 
 namespace reconsim {
 namespace {

@@ -20,10 +20,10 @@
 #include <string>
 
 #include "engine/ShippedModel.h"
-#include "model/Units.h"
-#include "plot/PlotData.h"
-#include "render/PlotChart.h"
-#include "render/PlotFiles.h"
+#include "reconsim/model/Units.h"
+#include "reconsim/plot/PlotData.h"
+#include "reconsim/render/PlotChart.h"
+#include "reconsim/render/PlotFiles.h"
 
 namespace reconsim {
 namespace {

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "engine/ShippedModel.h"
-#include "model/Units.h"
-#include "plot/PlotData.h"
-#include "plot/PlotLegend.h"
+#include "reconsim/model/Units.h"
+#include "reconsim/plot/PlotData.h"
+#include "reconsim/plot/PlotLegend.h"
 
 namespace reconsim {
 namespace {

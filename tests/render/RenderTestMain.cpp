@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <memory>
 
-#include "render/PrivateDisplay.h"
+#include "reconsim/render/PrivateDisplay.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "render/RenderTestSupport.h"
+#include "reconsim/render/RenderTestSupport.h"
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -12,8 +12,8 @@
 #include <iostream>
 #include <map>
 
-#include "io/BoneFile.h"
-#include "io/ModelReader.h"
+#include "reconsim/io/BoneFile.h"
+#include "reconsim/io/ModelReader.h"
 
 namespace reconsim::test {
 

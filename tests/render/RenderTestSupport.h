@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "common/TestPaths.h"
-#include "model/Model.h"
-#include "model/State.h"
-#include "render/Render.h"
+#include "reconsim/model/Model.h"
+#include "reconsim/model/State.h"
+#include "reconsim/render/Render.h"
 
 namespace reconsim::test {
 

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "render/RenderTestSupport.h"
+#include "reconsim/render/RenderTestSupport.h"
 
 namespace reconsim::test {
 namespace {

@@ -20,10 +20,10 @@
 #include <string>
 
 #include "common/TestPaths.h"
-#include "io/BoneFile.h"
-#include "model/MeshFacts.h"
-#include "model/Units.h"
-#include "render/BoneCut.h"
+#include "reconsim/io/BoneFile.h"
+#include "reconsim/model/MeshFacts.h"
+#include "reconsim/model/Units.h"
+#include "reconsim/render/BoneCut.h"
 
 namespace reconsim::render {
 namespace {

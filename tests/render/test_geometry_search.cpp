@@ -13,10 +13,10 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "io/ParseError.h"
-#include "render/BoneGeometry.h"
-#include "render/GeometrySearch.h"
-#include "render/RenderTestSupport.h"
+#include "reconsim/io/ParseError.h"
+#include "reconsim/render/BoneGeometry.h"
+#include "reconsim/render/GeometrySearch.h"
+#include "reconsim/render/RenderTestSupport.h"
 
 namespace reconsim::test {
 namespace {

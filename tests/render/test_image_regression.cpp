@@ -5,8 +5,8 @@
 
 #include <filesystem>
 
-#include "render/Render.h"
-#include "render/RenderTestSupport.h"
+#include "reconsim/render/Render.h"
+#include "reconsim/render/RenderTestSupport.h"
 
 namespace reconsim::test {
 namespace {

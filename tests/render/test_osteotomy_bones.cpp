@@ -13,13 +13,13 @@
 #include <string>
 
 #include "common/TestPaths.h"
-#include "io/BoneFile.h"
-#include "io/ModelReader.h"
-#include "io/ModelWriter.h"
-#include "model/MeshFacts.h"
-#include "render/OsteotomyBones.h"
-#include "render/Scene.h"
-#include "surgery/SurgerySession.h"
+#include "reconsim/io/BoneFile.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/io/ModelWriter.h"
+#include "reconsim/model/MeshFacts.h"
+#include "reconsim/render/OsteotomyBones.h"
+#include "reconsim/render/Scene.h"
+#include "reconsim/surgery/SurgerySession.h"
 
 namespace reconsim::render {
 namespace {

@@ -14,8 +14,8 @@
 #include <sstream>
 #include <thread>
 
-#include "render/PrivateDisplay.h"
-#include "render/RenderTestSupport.h"
+#include "reconsim/render/PrivateDisplay.h"
+#include "reconsim/render/RenderTestSupport.h"
 
 namespace reconsim::test {
 namespace {

@@ -15,12 +15,12 @@
 
 #include <chrono>
 
-#include "model/Evaluation.h"
-#include "model/MusclePath.h"
-#include "render/ColorModes.h"
-#include "render/ImageWriter.h"
-#include "render/RenderTestSupport.h"
-#include "render/Scene.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/model/MusclePath.h"
+#include "reconsim/render/ColorModes.h"
+#include "reconsim/render/ImageWriter.h"
+#include "reconsim/render/RenderTestSupport.h"
+#include "reconsim/render/Scene.h"
 
 namespace reconsim::test {
 namespace {

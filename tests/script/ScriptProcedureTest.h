@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "common/TestPaths.h"
-#include "script/ScriptRunner.h"
+#include "reconsim/script/ScriptRunner.h"
 
 namespace reconsim::test {
 

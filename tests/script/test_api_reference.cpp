@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "common/TestPaths.h"
-#include "script/LuaApi.h"
+#include "reconsim/script/LuaApi.h"
 
 namespace reconsim {
 namespace {

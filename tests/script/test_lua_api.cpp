@@ -7,10 +7,10 @@
 #include <sstream>
 
 #include "common/TestPaths.h"
-#include "io/ModelReader.h"
-#include "model/Evaluation.h"
-#include "model/Units.h"
-#include "script/ScriptRunner.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/model/Units.h"
+#include "reconsim/script/ScriptRunner.h"
 
 namespace reconsim {
 namespace {

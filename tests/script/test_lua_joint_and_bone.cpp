@@ -8,10 +8,10 @@
 #include <fstream>
 
 #include "common/TestPaths.h"
-#include "io/ModelReader.h"
-#include "io/SegmentSurface.h"
-#include "script/ScriptRunner.h"
-#include "surgery/AttachToBone.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/io/SegmentSurface.h"
+#include "reconsim/script/ScriptRunner.h"
+#include "reconsim/surgery/AttachToBone.h"
 
 namespace reconsim {
 namespace {

@@ -18,11 +18,11 @@
 
 #include "ScriptProcedureTest.h"
 #include "common/TestPaths.h"
-#include "io/ModelReader.h"
-#include "model/Evaluation.h"
-#include "model/Units.h"
-#include "script/ScriptRunner.h"
-#include "surgery/Operation.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/model/Units.h"
+#include "reconsim/script/ScriptRunner.h"
+#include "reconsim/surgery/Operation.h"
 
 namespace reconsim {
 namespace {

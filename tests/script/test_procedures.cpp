@@ -17,12 +17,12 @@
 
 #include "ScriptProcedureTest.h"
 #include "common/TestPaths.h"
-#include "surgery/Operation.h"
-#include "io/ModelReader.h"
-#include "model/Evaluation.h"
-#include "model/Sweep.h"
-#include "model/Units.h"
-#include "script/ScriptRunner.h"
+#include "reconsim/surgery/Operation.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/model/Sweep.h"
+#include "reconsim/model/Units.h"
+#include "reconsim/script/ScriptRunner.h"
 
 namespace reconsim {
 namespace {

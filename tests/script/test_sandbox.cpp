@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "common/TestPaths.h"
-#include "script/ScriptRunner.h"
+#include "reconsim/script/ScriptRunner.h"
 
 namespace reconsim {
 namespace {

@@ -12,8 +12,8 @@
 #include <sstream>
 
 #include "common/TestPaths.h"
-#include "script/ScriptRunner.h"
-#include "surgery/Operation.h"
+#include "reconsim/script/ScriptRunner.h"
+#include "reconsim/surgery/Operation.h"
 
 namespace reconsim {
 namespace {

@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "common/TestPaths.h"
-#include "io/ModelReader.h"
-#include "script/ScriptRunner.h"
-#include "surgery/SurgerySession.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/script/ScriptRunner.h"
+#include "reconsim/surgery/SurgerySession.h"
 
 namespace reconsim {
 namespace {

@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "common/TestPaths.h"
-#include "io/ModelReader.h"
-#include "model/ModelCompare.h"
-#include "surgery/SurgerySession.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/model/ModelCompare.h"
+#include "reconsim/surgery/SurgerySession.h"
 
 namespace reconsim::test {
 

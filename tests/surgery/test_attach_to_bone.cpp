@@ -10,12 +10,12 @@
 #include <random>
 #include <stdexcept>
 
-#include "io/SegmentSurface.h"
-#include "model/Kinematics.h"
-#include "model/MeshClosestPoint.h"
-#include "model/MusclePath.h"
-#include "surgery/AttachToBone.h"
-#include "surgery/SurgeryFixture.h"
+#include "reconsim/io/SegmentSurface.h"
+#include "reconsim/model/Kinematics.h"
+#include "reconsim/model/MeshClosestPoint.h"
+#include "reconsim/model/MusclePath.h"
+#include "reconsim/surgery/AttachToBone.h"
+#include "reconsim/surgery/SurgeryFixture.h"
 
 namespace reconsim {
 namespace {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "model/Evaluation.h"
-#include "model/Units.h"
-#include "surgery/SurgeryFixture.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/model/Units.h"
+#include "reconsim/surgery/SurgeryFixture.h"
 
 namespace reconsim {
 namespace {

@@ -10,13 +10,13 @@
 #include <random>
 #include <stdexcept>
 
-#include "io/ModelReader.h"
-#include "io/ModelWriter.h"
-#include "model/Evaluation.h"
-#include "model/Kinematics.h"
-#include "model/Units.h"
-#include "surgery/Osteotomy.h"
-#include "surgery/SurgeryFixture.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/io/ModelWriter.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/model/Kinematics.h"
+#include "reconsim/model/Units.h"
+#include "reconsim/surgery/Osteotomy.h"
+#include "reconsim/surgery/SurgeryFixture.h"
 
 namespace reconsim {
 namespace {

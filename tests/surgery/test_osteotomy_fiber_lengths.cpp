@@ -7,12 +7,12 @@
 
 #include <cmath>
 
-#include "model/Kinematics.h"
-#include "model/ModelCompare.h"
-#include "model/MusclePath.h"
-#include "model/MuscleTendon.h"
-#include "surgery/SurgeryFixture.h"
-#include "surgery/SurgerySession.h"
+#include "reconsim/model/Kinematics.h"
+#include "reconsim/model/ModelCompare.h"
+#include "reconsim/model/MusclePath.h"
+#include "reconsim/model/MuscleTendon.h"
+#include "reconsim/surgery/SurgeryFixture.h"
+#include "reconsim/surgery/SurgerySession.h"
 
 namespace reconsim {
 namespace {

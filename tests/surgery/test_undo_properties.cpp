@@ -7,8 +7,8 @@
 #include <random>
 #include <stdexcept>
 
-#include "model/Units.h"
-#include "surgery/SurgeryFixture.h"
+#include "reconsim/model/Units.h"
+#include "reconsim/surgery/SurgeryFixture.h"
 
 namespace reconsim {
 namespace {

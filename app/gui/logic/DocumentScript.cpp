@@ -5,8 +5,8 @@
 
 #include "gui/logic/DocumentSession.h"
 #include "gui/logic/ProcedureExport.h"
-#include "io/ModelWriter.h"
-#include "script/ScriptRunner.h"
+#include "reconsim/io/ModelWriter.h"
+#include "reconsim/script/ScriptRunner.h"
 
 namespace reconsim::gui {
 

@@ -8,11 +8,11 @@
 #include "gui/logic/OperationCommand.h"
 #include "gui/logic/ProblemLog.h"
 #include "gui/logic/ScriptCommand.h"
-#include "io/ModelReader.h"
-#include "io/ModelWriter.h"
-#include "io/OsimWriter.h"
-#include "model/Evaluation.h"
-#include "model/Kinematics.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/io/ModelWriter.h"
+#include "reconsim/io/OsimWriter.h"
+#include "reconsim/model/Evaluation.h"
+#include "reconsim/model/Kinematics.h"
 
 namespace reconsim::gui {
 

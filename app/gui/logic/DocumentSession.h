@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "reconsim/sdk/ModelSession.h"
-#include "surgery/SurgerySession.h"
+#include "reconsim/surgery/SurgerySession.h"
 
 namespace reconsim::gui {
 

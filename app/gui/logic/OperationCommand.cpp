@@ -1,7 +1,7 @@
 #include "gui/logic/OperationCommand.h"
 
 #include "gui/logic/DocumentSession.h"
-#include "surgery/SurgerySession.h"
+#include "reconsim/surgery/SurgerySession.h"
 
 namespace reconsim::gui {
 

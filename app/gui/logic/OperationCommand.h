@@ -5,7 +5,7 @@
 
 #include <QUndoCommand>
 
-#include "surgery/SurgerySession.h"
+#include "reconsim/surgery/SurgerySession.h"
 
 namespace reconsim::gui {
 

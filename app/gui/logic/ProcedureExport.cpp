@@ -4,7 +4,7 @@
 
 #include "common/ResourcePaths.h"
 #include "gui/logic/DocumentSession.h"
-#include "io/ModelWriter.h"
+#include "reconsim/io/ModelWriter.h"
 
 namespace reconsim::gui {
 

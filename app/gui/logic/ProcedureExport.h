@@ -6,7 +6,7 @@
 
 #include <QString>
 
-#include "surgery/ProcedureScript.h"
+#include "reconsim/surgery/ProcedureScript.h"
 
 namespace reconsim::gui {
 

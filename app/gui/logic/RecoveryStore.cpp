@@ -13,7 +13,7 @@
 #include <cerrno>
 
 #include "gui/logic/DocumentSession.h"
-#include "io/ModelWriter.h"
+#include "reconsim/io/ModelWriter.h"
 
 namespace reconsim::gui {
 

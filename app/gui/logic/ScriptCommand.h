@@ -8,7 +8,7 @@
 #include <QUndoCommand>
 #include <vector>
 
-#include "surgery/SurgerySession.h"
+#include "reconsim/surgery/SurgerySession.h"
 
 namespace reconsim::gui {
 

@@ -28,9 +28,9 @@
 #include "gui/widgets/LuaConsole.h"
 #include "gui/widgets/ModelBrowser.h"
 #include "gui/widgets/PluginsDialog.h"
-#include "io/ModelWriter.h"
+#include "reconsim/io/ModelWriter.h"
 #include "reconsim/sdk/ToolPlugin.h"
-#include "render/Render.h"
+#include "reconsim/render/Render.h"
 
 namespace reconsim::gui {
 

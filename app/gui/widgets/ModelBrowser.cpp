@@ -3,7 +3,7 @@
 #include <QHeaderView>
 
 #include "gui/logic/DocumentSession.h"
-#include "model/Units.h"
+#include "reconsim/model/Units.h"
 
 namespace reconsim::gui {
 

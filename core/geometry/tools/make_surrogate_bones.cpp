@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "geometry/SurrogateBones.h"
-#include "io/ModelReader.h"
-#include "io/ParseError.h"
+#include "reconsim/geometry/SurrogateBones.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/io/ParseError.h"
 
 namespace {
 

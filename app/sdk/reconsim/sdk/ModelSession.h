@@ -15,11 +15,11 @@
 #include <QString>
 #include <vector>
 
-#include "model/Model.h"
-#include "model/State.h"
+#include "reconsim/model/Model.h"
+#include "reconsim/model/State.h"
 #include "reconsim/sdk/ModelChange.h"
 #include "reconsim/sdk/SdkExport.h"
-#include "surgery/Operation.h"
+#include "reconsim/surgery/Operation.h"
 
 namespace reconsim::sdk {
 
