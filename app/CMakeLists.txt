@@ -59,6 +59,7 @@ set(RECONSIM_CORE_LIBRARIES reconsim_model reconsim_io reconsim_surgery reconsim
 add_library(reconsim_sdk SHARED sdk/ModelSession.cpp
   sdk/reconsim/sdk/ModelSession.h sdk/reconsim/sdk/ModelChange.h sdk/reconsim/sdk/ToolPlugin.h
   sdk/reconsim/sdk/SdkVersion.h sdk/reconsim/sdk/SdkExport.h)
+target_sources(reconsim_sdk PRIVATE sdk/ToolWidgets.cpp sdk/reconsim/sdk/ToolWidgets.h)
 add_library(ReconSim::sdk ALIAS reconsim_sdk)
 set_target_properties(reconsim_sdk PROPERTIES
   AUTOMOC ON

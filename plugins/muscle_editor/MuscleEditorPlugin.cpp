@@ -3,20 +3,13 @@
 #include <QScrollArea>
 
 #include "MuscleEditorWidget.h"
+#include "reconsim/sdk/ToolWidgets.h"
 
 namespace reconsim::muscle_editor {
 
-namespace {
-constexpr QSize kMinimumDockSize(40, 40);  // pixels
-}  // namespace
-
 QWidget* MuscleEditorPlugin::createToolWidget(sdk::ModelSession* session, QWidget* parent) {
   // In a scroll area, so that the dock can be small beside the viewer.
-  auto* scroll = new QScrollArea(parent);
-  scroll->setObjectName(QStringLiteral("muscleEditorScroll"));
-  scroll->setWidgetResizable(true);
-  // Its own minimum, not the editor's: a small dock must not force the window wider.
-  scroll->setMinimumSize(kMinimumDockSize);
+  QScrollArea* scroll = sdk::newToolScrollArea(QStringLiteral("muscleEditorScroll"), parent);
   scroll->setWidget(new MuscleEditorWidget(session, scroll));
   return scroll;
 }

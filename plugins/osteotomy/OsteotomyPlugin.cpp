@@ -3,20 +3,13 @@
 #include <QScrollArea>
 
 #include "OsteotomyWidget.h"
+#include "reconsim/sdk/ToolWidgets.h"
 
 namespace reconsim::osteotomy {
 
-namespace {
-constexpr QSize kMinimumDockSize(40, 40);  // pixels
-}  // namespace
-
 QWidget* OsteotomyPlugin::createToolWidget(sdk::ModelSession* session, QWidget* parent) {
   // In a scroll area, so that the dock can be small beside the viewer.
-  auto* scroll = new QScrollArea(parent);
-  scroll->setObjectName(QStringLiteral("osteotomyScroll"));
-  scroll->setWidgetResizable(true);
-  // Its own minimum, not the tool's: a small dock must not force the window wider.
-  scroll->setMinimumSize(kMinimumDockSize);
+  QScrollArea* scroll = sdk::newToolScrollArea(QStringLiteral("osteotomyScroll"), parent);
   scroll->setWidget(new OsteotomyWidget(session, scroll));
   return scroll;
 }
