@@ -37,9 +37,11 @@ if(RECONSIM_BUILD_RENDER)
   add_subdirectory(render)
 endif()
 
-# The Qt host and its tool plugins (label gui), defined in tests/gui/.
+# The Qt host and its tool plugins (label gui), defined in tests/gui/; the tools'
+# logic classes, without widgets, in tests/plugins/.
 if(RECONSIM_BUILD_GUI)
   add_subdirectory(gui)
+  add_subdirectory(plugins)
 endif()
 
 # The command-line program, run as a user runs it.

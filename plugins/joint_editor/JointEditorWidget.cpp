@@ -2,7 +2,6 @@
 
 #include <QButtonGroup>
 #include <QComboBox>
-#include <QFormLayout>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -10,38 +9,44 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QVBoxLayout>
-#include <cmath>
 #include <limits>
+#include <optional>
 
 #include "SplineView.h"
-#include "reconsim/model/Units.h"
 #include "reconsim/sdk/ModelSession.h"
+#include "reconsim/sdk/ToolWidgets.h"
 
 namespace reconsim::joint_editor {
 
 namespace {
 const char* const kAxisComponents[3] = {"x", "y", "z"};
-constexpr double kMillimetresPerMetre = 1000.0;
-
-QString shown(double value) {
-  return QString::number(value, 'g', 10);
-}
-
-// The number typed in `edit`, or nullopt (and the field marked) when it is none.
-bool readNumber(QLineEdit* edit, double* value) {
-  bool ok = false;
-  const double v = edit->text().trimmed().toDouble(&ok);
-  if (!ok || !std::isfinite(v)) return false;
-  *value = v;
-  return true;
-}
 }  // namespace
 
 JointEditorWidget::JointEditorWidget(sdk::ModelSession* session, QWidget* parent)
     : QWidget(parent), session_(session) {
   setObjectName(QStringLiteral("jointEditor"));
   auto* layout = new QVBoxLayout(this);
+  layout->addLayout(buildJointPicker());
+  info_ = new QLabel(this);
+  info_->setObjectName(QStringLiteral("jointInfo"));
+  layout->addWidget(info_);
+  layout->addWidget(buildAxisFields());
+  layout->addWidget(buildDofPanel());
+  spline_ = new SplineView(this);
+  layout->addWidget(spline_, 1);
+  layout->addLayout(buildSplineBar());
+  auto* hint = new QLabel(tr("Drag a knot to move it; double-click to add one."), this);
+  hint->setEnabled(false);
+  layout->addWidget(hint);
+  message_ = sdk::newErrorLabel(QStringLiteral("jointMessage"), this);
+  layout->addWidget(message_);
 
+  connectControls();
+  connectSession();
+  rebuildJointList();
+}
+
+QLayout* JointEditorWidget::buildJointPicker() {
   auto* top = new QHBoxLayout;
   top->addWidget(new QLabel(tr("Joint"), this));
   jointBox_ = new QComboBox(this);
@@ -51,11 +56,10 @@ JointEditorWidget::JointEditorWidget(sdk::ModelSession* session, QWidget* parent
   revertButton_->setObjectName(QStringLiteral("revertJoint"));
   revertButton_->setToolTip(tr("Back to the joint and its functions as loaded"));
   top->addWidget(revertButton_);
-  layout->addLayout(top);
-  info_ = new QLabel(this);
-  info_->setObjectName(QStringLiteral("jointInfo"));
-  layout->addWidget(info_);
+  return top;
+}
 
+QGroupBox* JointEditorWidget::buildAxisFields() {
   auto* axes = new QGroupBox(tr("Rotation axes (unit length)"), this);
   auto* axisGrid = new QGridLayout(axes);
   for (int a = 0; a < 3; ++a) {
@@ -69,19 +73,22 @@ JointEditorWidget::JointEditorWidget(sdk::ModelSession* session, QWidget* parent
       connect(edit, &QLineEdit::editingFinished, this, [this, a] { commitAxis(a); });
     }
   }
-  layout->addWidget(axes);
+  return axes;
+}
 
+QGroupBox* JointEditorWidget::buildDofPanel() {
   auto* dofs = new QGroupBox(tr("Degrees of freedom (mm, degrees)"), this);
   auto* dofLayout = new QVBoxLayout(dofs);
   dofLayout->setContentsMargins(2, 2, 2, 2);
+  // A placeholder: rebuildJoint() replaces it with the rows of the chosen joint.
   dofPanel_ = new QWidget(dofs);
   dofLayout->addWidget(dofPanel_);
   functionButtons_ = new QButtonGroup(this);
   functionButtons_->setExclusive(true);
-  layout->addWidget(dofs);
+  return dofs;
+}
 
-  spline_ = new SplineView(this);
-  layout->addWidget(spline_, 1);
+QLayout* JointEditorWidget::buildSplineBar() {
   auto* splineBar = new QHBoxLayout;
   splineInfo_ = new QLabel(this);
   splineInfo_->setObjectName(QStringLiteral("splineInfo"));
@@ -90,16 +97,10 @@ JointEditorWidget::JointEditorWidget(sdk::ModelSession* session, QWidget* parent
   deletePointButton_->setObjectName(QStringLiteral("deleteFunctionPoint"));
   deletePointButton_->setToolTip(tr("Delete the selected knot (or press Delete in the curve)"));
   splineBar->addWidget(deletePointButton_);
-  layout->addLayout(splineBar);
-  auto* hint = new QLabel(tr("Drag a knot to move it; double-click to add one."), this);
-  hint->setEnabled(false);
-  layout->addWidget(hint);
-  message_ = new QLabel(this);
-  message_->setObjectName(QStringLiteral("jointMessage"));
-  message_->setWordWrap(true);
-  message_->setStyleSheet(QStringLiteral("color: #b00020"));
-  layout->addWidget(message_);
+  return splineBar;
+}
 
+void JointEditorWidget::connectControls() {
   connect(jointBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
     splineDof_ = splineTerm_ = -1;
     message_->clear();
@@ -112,13 +113,14 @@ JointEditorWidget::JointEditorWidget(sdk::ModelSession* session, QWidget* parent
   connect(spline_, &SplineView::selectedPointChanged, this, [this] { showSpline(); });
   connect(deletePointButton_, &QPushButton::clicked, this,
           [this] { deletePoint(spline_->selectedPoint()); });
+}
 
+void JointEditorWidget::connectSession() {
   connect(session_, &sdk::ModelSession::modelChanged, this, &JointEditorWidget::onModelChanged);
   connect(session_, &sdk::ModelSession::poseChanged, this, &JointEditorWidget::updateMarker);
   connect(session_, &sdk::ModelSession::modelClosed, this, [this] {
     if (!session_->hasModel()) rebuildJointList();
   });
-  rebuildJointList();
 }
 
 int JointEditorWidget::currentJoint() const {
@@ -137,17 +139,11 @@ bool JointEditorWidget::selectJoint(const QString& name) {
 QString JointEditorWidget::shownFunction() const {
   const int j = currentJoint();
   if (j < 0 || splineDof_ < 0) return {};
-  const DofTerm& t = session_->model().joints[j].dofs[splineDof_].terms[splineTerm_];
-  return QString::fromStdString(session_->model().functions[t.function].name);
+  return QString::fromStdString(logic().function(splineTerm()).name);
 }
 
-double JointEditorWidget::dofScale(int dof) {
-  return Joint::is_rotation(dof) ? radians_to_degrees(1.0) : kMillimetresPerMetre;
-}
-
-double JointEditorWidget::coordinateScale(int coordinate) const {
-  const Coordinate& c = session_->model().coordinates[coordinate];
-  return c.kind == CoordinateKind::Rotational ? radians_to_degrees(1.0) : kMillimetresPerMetre;
+JointEditorLogic JointEditorWidget::logic() const {
+  return JointEditorLogic(session_->model(), currentJoint());
 }
 
 void JointEditorWidget::onModelChanged(const sdk::ModelChange& change) {
@@ -187,22 +183,7 @@ void JointEditorWidget::rebuildJointList() {
 
 void JointEditorWidget::rebuildJoint() {
   const int j = currentJoint();
-  // Rows are remade only when the joint's terms are not the ones they show.
-  bool same = j >= 0 && !terms_.empty();
-  if (same) {
-    const Joint& joint = session_->model().joints[j];
-    std::size_t count = 0;
-    for (int d = 0; d < kDofCount; ++d) count += joint.dofs[d].terms.size();
-    same = count == terms_.size();
-    for (std::size_t i = 0; same && i < terms_.size(); ++i) {
-      const TermEditor& t = terms_[i];
-      const auto& terms = joint.dofs[t.dof].terms;
-      same = t.term < static_cast<int>(terms.size()) &&
-             (terms[t.term].kind == DofTerm::Kind::Constant) == (t.constant != nullptr);
-    }
-    same = same && dofPanel_->property("joint").toInt() == j;
-  }
-  if (!same) {
+  if (!rowsShowJoint(j)) {
     // The old rows may be the sender of the signal that got us here: they go later.
     for (QAbstractButton* b : functionButtons_->buttons()) functionButtons_->removeButton(b);
     QWidget* old = dofPanel_;
@@ -215,42 +196,12 @@ void JointEditorWidget::rebuildJoint() {
     dofGrid_ = new QGridLayout(dofPanel_);
     dofGrid_->setContentsMargins(0, 0, 0, 0);
     if (j >= 0) {
-      const Model& model = session_->model();
-      const Joint& joint = model.joints[j];
-      for (int d = 0; d < kDofCount; ++d) {
-        dofGrid_->addWidget(new QLabel(QString::fromLatin1(dof_name(d)), dofPanel_), d, 0);
-        const auto& terms = joint.dofs[d].terms;
-        if (terms.empty()) {
-          dofGrid_->addWidget(new QLabel(tr("(none)"), dofPanel_), d, 1);
-        }
-        for (int t = 0; t < static_cast<int>(terms.size()); ++t) {
-          TermEditor editor;
-          editor.dof = d;
-          editor.term = t;
-          const QString id = QStringLiteral("%1.%2").arg(QString::fromLatin1(dof_name(d))).arg(t);
-          if (terms[t].kind == DofTerm::Kind::Constant) {
-            editor.constant = new QLineEdit(dofPanel_);
-            editor.constant->setObjectName(QStringLiteral("constant.") + id);
-            editor.constant->setToolTip(Joint::is_rotation(d) ? tr("degrees") : tr("millimetres"));
-            connect(editor.constant, &QLineEdit::editingFinished, this,
-                    [this, editor] { commitConstant(editor); });
-            dofGrid_->addWidget(editor.constant, d, t + 1);
-          } else {
-            editor.function = new QPushButton(dofPanel_);
-            editor.function->setObjectName(QStringLiteral("function.") + id);
-            editor.function->setCheckable(true);
-            editor.function->setToolTip(tr("Show this function's curve"));
-            functionButtons_->addButton(editor.function);
-            connect(editor.function, &QPushButton::clicked, this,
-                    [this, d, t] { showFunction(d, t); });
-            dofGrid_->addWidget(editor.function, d, t + 1);
-            if (splineDof_ < 0) {
-              splineDof_ = d;
-              splineTerm_ = t;
-            }
-          }
-          terms_.push_back(editor);
-        }
+      const Joint& joint = session_->model().joints[j];
+      for (int d = 0; d < kDofCount; ++d) addTermRow(d, joint.dofs[d].terms);
+      if (splineDof_ < 0) {
+        const DofTermIndex first = logic().firstFunction();
+        splineDof_ = first.dof;
+        splineTerm_ = first.term;
       }
     } else {
       splineDof_ = splineTerm_ = -1;
@@ -263,6 +214,56 @@ void JointEditorWidget::rebuildJoint() {
   showValues();
 }
 
+// Rows are remade only when the joint's terms are not the ones they show, so that a
+// field being edited stays.
+bool JointEditorWidget::rowsShowJoint(int j) const {
+  if (j < 0 || terms_.empty()) return false;
+  const Joint& joint = session_->model().joints[j];
+  std::size_t count = 0;
+  for (int d = 0; d < kDofCount; ++d) count += joint.dofs[d].terms.size();
+  if (count != terms_.size()) return false;
+  for (const TermEditor& t : terms_) {
+    const auto& terms = joint.dofs[t.dof].terms;
+    if (t.term >= static_cast<int>(terms.size()) ||
+        (terms[t.term].kind == DofTerm::Kind::Constant) != (t.constant != nullptr)) {
+      return false;
+    }
+  }
+  return dofPanel_->property("joint").toInt() == j;
+}
+
+// One dof's row: its name, then a field for each constant term and a button for
+// each function term (which shows that function's spline).
+void JointEditorWidget::addTermRow(int d, const std::vector<DofTerm>& terms) {
+  dofGrid_->addWidget(new QLabel(QString::fromLatin1(dof_name(d)), dofPanel_), d, 0);
+  if (terms.empty()) {
+    dofGrid_->addWidget(new QLabel(tr("(none)"), dofPanel_), d, 1);
+  }
+  for (int t = 0; t < static_cast<int>(terms.size()); ++t) {
+    TermEditor editor;
+    editor.dof = d;
+    editor.term = t;
+    const QString id = QStringLiteral("%1.%2").arg(QString::fromLatin1(dof_name(d))).arg(t);
+    if (terms[t].kind == DofTerm::Kind::Constant) {
+      editor.constant = new QLineEdit(dofPanel_);
+      editor.constant->setObjectName(QStringLiteral("constant.") + id);
+      editor.constant->setToolTip(Joint::is_rotation(d) ? tr("degrees") : tr("millimetres"));
+      connect(editor.constant, &QLineEdit::editingFinished, this,
+              [this, editor] { commitConstant(editor); });
+      dofGrid_->addWidget(editor.constant, d, t + 1);
+    } else {
+      editor.function = new QPushButton(dofPanel_);
+      editor.function->setObjectName(QStringLiteral("function.") + id);
+      editor.function->setCheckable(true);
+      editor.function->setToolTip(tr("Show this function's curve"));
+      functionButtons_->addButton(editor.function);
+      connect(editor.function, &QPushButton::clicked, this, [this, d, t] { showFunction(d, t); });
+      dofGrid_->addWidget(editor.function, d, t + 1);
+    }
+    terms_.push_back(editor);
+  }
+}
+
 void JointEditorWidget::showValues() {
   const int j = currentJoint();
   if (j < 0) {
@@ -273,29 +274,18 @@ void JointEditorWidget::showValues() {
     showSpline();
     return;
   }
-  const Model& model = session_->model();
-  const Joint& joint = model.joints[j];
-  QStringList order;
-  for (JointStep s : joint.order) order << QString::fromLatin1(to_string(s));
-  info_->setText(tr("%1 \u2192 %2, order %3")
-                     .arg(QString::fromStdString(model.segments[joint.parent].name),
-                          QString::fromStdString(model.segments[joint.child].name),
-                          order.join(QLatin1Char(' '))));
+  const JointEditorLogic joint = logic();
+  info_->setText(joint.summary());
   for (int a = 0; a < 3; ++a) {
-    for (int k = 0; k < 3; ++k) {
-      QLineEdit* e = axisEdits_[a][k];
-      e->setText(shown(joint.axes[a][k]));
-    }
+    for (int k = 0; k < 3; ++k) axisEdits_[a][k]->setText(joint.axisText(a, k));
   }
   for (const TermEditor& t : terms_) {
-    const DofTerm& term = joint.dofs[t.dof].terms[t.term];
+    const DofTermIndex term{t.dof, t.term};
     if (t.constant) {
-      t.constant->setText(shown(term.constant * dofScale(t.dof)));
+      t.constant->setText(joint.constantText(term));
     } else {
-      t.function->setText(QStringLiteral("%1(%2)").arg(
-          QString::fromStdString(model.functions[term.function].name),
-          QString::fromStdString(model.coordinates[term.coordinate].name)));
-      t.function->setChecked(t.dof == splineDof_ && t.term == splineTerm_);
+      t.function->setText(joint.functionLabel(term));
+      t.function->setChecked(term == splineTerm());
     }
   }
   showSpline();
@@ -303,12 +293,7 @@ void JointEditorWidget::showValues() {
 
 bool JointEditorWidget::showFunction(int dof, int term) {
   const int j = currentJoint();
-  if (j < 0 || dof < 0 || dof >= kDofCount) return false;
-  const auto& terms = session_->model().joints[j].dofs[dof].terms;
-  if (term < 0 || term >= static_cast<int>(terms.size()) ||
-      terms[term].kind != DofTerm::Kind::Function) {
-    return false;
-  }
+  if (j < 0 || !logic().isFunction({dof, term})) return false;
   if (dof != splineDof_ || term != splineTerm_) {
     splineDof_ = dof;
     splineTerm_ = term;
@@ -326,30 +311,14 @@ void JointEditorWidget::showSpline() {
     deletePointButton_->setEnabled(false);
     return;
   }
-  const Model& model = session_->model();
-  const DofTerm& term = model.joints[j].dofs[splineDof_].terms[splineTerm_];
-  const KinematicFunction& f = model.functions[term.function];
-  const Coordinate& c = model.coordinates[term.coordinate];
-  const double xScale = coordinateScale(term.coordinate);
-  const double yScale = dofScale(splineDof_);
-  const QString xUnit = c.kind == CoordinateKind::Rotational ? tr("deg") : tr("mm");
-  const QString yUnit = Joint::is_rotation(splineDof_) ? tr("deg") : tr("mm");
-  spline_->setFunction(
-      f.curve, xScale, yScale, QStringLiteral("%1 (%2)").arg(QString::fromStdString(c.name), xUnit),
-      QStringLiteral("%1 %2 (%3)")
-          .arg(QString::fromStdString(f.name), QString::fromLatin1(dof_name(splineDof_)), yUnit));
+  const JointEditorLogic joint = logic();
+  const SplineAxes axes = joint.splineAxes(splineTerm());
+  spline_->setFunction(joint.function(splineTerm()).curve, axes.x_scale, axes.y_scale,
+                       axes.x_title, axes.y_title);
   updateMarker();
   const int k = spline_->selectedPoint();
   deletePointButton_->setEnabled(k >= 0);
-  if (k >= 0 && k < static_cast<int>(f.curve.size())) {
-    splineInfo_->setText(tr("knot %1: %2 %3, %4 %5")
-                             .arg(k + 1)
-                             .arg(shown(f.curve.x()[k] * xScale), xUnit)
-                             .arg(shown(f.curve.y()[k] * yScale), yUnit));
-  } else {
-    splineInfo_->setText(
-        tr("%1: %2 knots").arg(QString::fromStdString(f.name)).arg(f.curve.size()));
-  }
+  splineInfo_->setText(joint.splineInfo(splineTerm(), k));
 }
 
 void JointEditorWidget::updateMarker() {
@@ -358,17 +327,14 @@ void JointEditorWidget::updateMarker() {
     spline_->setMarker(std::numeric_limits<double>::quiet_NaN());
     return;
   }
-  const DofTerm& term = session_->model().joints[j].dofs[splineDof_].terms[splineTerm_];
-  spline_->setMarker(session_->state().q[term.coordinate]);
+  spline_->setMarker(logic().markerValue(splineTerm(), session_->state().q));
 }
 
 bool JointEditorWidget::apply(const Operation& operation) {
-  QString error;
-  if (!session_->apply(operation, &error)) {
-    showError(error);
+  if (!sdk::applyOrReport(session_, operation, message_)) {
+    showValues();  // the fields show the model again
     return false;
   }
-  message_->clear();
   return true;
 }
 
@@ -378,70 +344,49 @@ void JointEditorWidget::showError(const QString& message) {
 }
 
 void JointEditorWidget::commitConstant(const TermEditor& editor) {
-  const int j = currentJoint();
-  if (j < 0) return;
-  const Joint& joint = session_->model().joints[j];
-  const DofTerm& term = joint.dofs[editor.dof].terms[editor.term];
-  double typed = 0.0;
-  if (!readNumber(editor.constant, &typed)) {
-    showError(tr("%1: \"%2\" is not a number").arg(dof_name(editor.dof), editor.constant->text()));
-    return;
+  if (currentJoint() < 0) return;
+  QString error;
+  const std::optional<Operation> edit =
+      logic().constantEdit({editor.dof, editor.term}, editor.constant->text(), &error);
+  if (!error.isEmpty()) {
+    showError(error);
+  } else if (edit) {
+    apply(*edit);
   }
-  const double value =
-      Joint::is_rotation(editor.dof) ? degrees_to_radians(typed) : typed / kMillimetresPerMetre;
-  // editingFinished also comes when the field just loses focus.
-  if (shown(term.constant * dofScale(editor.dof)) == editor.constant->text().trimmed()) return;
-  apply(SetJointConstant{joint.name, editor.dof, editor.term, value});
 }
 
 void JointEditorWidget::commitAxis(int axis) {
-  const int j = currentJoint();
-  if (j < 0) return;
-  const Joint& joint = session_->model().joints[j];
-  Eigen::Vector3d direction;
-  bool same = true;
-  for (int k = 0; k < 3; ++k) {
-    if (!readNumber(axisEdits_[axis][k], &direction[k])) {
-      showError(tr("axis%1 %2: \"%3\" is not a number")
-                    .arg(axis + 1)
-                    .arg(kAxisComponents[k], axisEdits_[axis][k]->text()));
-      return;
-    }
-    same = same && shown(joint.axes[axis][k]) == axisEdits_[axis][k]->text().trimmed();
+  if (currentJoint() < 0) return;
+  std::array<QString, 3> typed;
+  for (int k = 0; k < 3; ++k) typed[k] = axisEdits_[axis][k]->text();
+  QString error;
+  const std::optional<Operation> edit = logic().axisEdit(axis, typed, &error);
+  if (!error.isEmpty()) {
+    showError(error);
+  } else if (edit) {
+    apply(*edit);
   }
-  if (same) return;
-  apply(SetJointAxis{joint.name, axis, direction});
 }
 
 void JointEditorWidget::onPointMoved(int index, double x, double y) {
-  const int j = currentJoint();
-  if (j < 0 || splineDof_ < 0) return;
-  const DofTerm& term = session_->model().joints[j].dofs[splineDof_].terms[splineTerm_];
-  const std::string name = session_->model().functions[term.function].name;
-  if (!apply(MoveFunctionPoint{name, index, x, y})) return;
+  if (currentJoint() < 0 || splineDof_ < 0) return;
+  if (!apply(logic().moveKnot(splineTerm(), index, x, y))) return;
   spline_->selectPoint(index);
 }
 
 void JointEditorWidget::onPointAdded(double x, double y) {
-  const int j = currentJoint();
-  if (j < 0 || splineDof_ < 0) return;
-  const DofTerm& term = session_->model().joints[j].dofs[splineDof_].terms[splineTerm_];
-  apply(AddFunctionPoint{session_->model().functions[term.function].name, x, y});
+  if (currentJoint() < 0 || splineDof_ < 0) return;
+  apply(logic().addKnot(splineTerm(), x, y));
 }
 
 void JointEditorWidget::deletePoint(int index) {
-  const int j = currentJoint();
-  if (j < 0 || splineDof_ < 0 || index < 0) return;
-  const DofTerm& term = session_->model().joints[j].dofs[splineDof_].terms[splineTerm_];
-  if (apply(DeleteFunctionPoint{session_->model().functions[term.function].name, index})) {
-    spline_->selectPoint(-1);
-  }
+  if (currentJoint() < 0 || splineDof_ < 0 || index < 0) return;
+  if (apply(logic().deleteKnot(splineTerm(), index))) spline_->selectPoint(-1);
 }
 
 void JointEditorWidget::revertJoint() {
-  const int j = currentJoint();
-  if (j < 0) return;
-  apply(RestoreJoint{session_->model().joints[j].name});
+  if (currentJoint() < 0) return;
+  apply(logic().revert());
 }
 
 }  // namespace reconsim::joint_editor

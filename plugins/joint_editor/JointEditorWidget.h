@@ -4,6 +4,9 @@
 // typing its three components (the model keeps it unit length), and a dof that is
 // a function of a coordinate shows its spline, whose knots are dragged, added and
 // deleted. Every edit is an operation through the session (undoable, logged).
+//
+// What the fields show and what a typed value becomes is JointEditorLogic's; this
+// widget shows it and forwards the operations.
 #pragma once
 
 #include <QString>
@@ -11,6 +14,7 @@
 #include <array>
 #include <vector>
 
+#include "JointEditorLogic.h"
 #include "reconsim/surgery/Operation.h"
 
 class QButtonGroup;
@@ -19,6 +23,8 @@ class QLabel;
 class QLineEdit;
 class QPushButton;
 class QGridLayout;
+class QGroupBox;
+class QLayout;
 
 namespace reconsim::sdk {
 class ModelSession;
@@ -53,12 +59,25 @@ class JointEditorWidget : public QWidget {
     QPushButton* function = nullptr;  // a function term
   };
 
+  // The constructor's parts, top to bottom.
+  QLayout* buildJointPicker();      // joint menu and Revert joint
+  QGroupBox* buildAxisFields();     // the three rotation axes
+  QGroupBox* buildDofPanel();       // the six dofs' terms (rows made per joint)
+  QLayout* buildSplineBar();        // the knot line and Delete point
+  void connectControls();
+  void connectSession();
+
   void onModelChanged(const sdk::ModelChange& change);
   void rebuildJointList();
   void rebuildJoint();  // the rows for the current joint's terms
+  bool rowsShowJoint(int joint) const;
+  void addTermRow(int dof, const std::vector<DofTerm>& terms);
   void showValues();    // the current joint's numbers into the rows
   void showSpline();
   void updateMarker();
+  // The logic of the current joint; only when currentJoint() >= 0.
+  JointEditorLogic logic() const;
+  DofTermIndex splineTerm() const { return {splineDof_, splineTerm_}; }
   bool apply(const Operation& operation);
   void showError(const QString& message);
   void commitConstant(const TermEditor& editor);
@@ -67,9 +86,6 @@ class JointEditorWidget : public QWidget {
   void onPointAdded(double x, double y);
   void deletePoint(int index);
   void revertJoint();
-  // Display units per SI unit: degrees for rotations, millimetres for translations.
-  static double dofScale(int dof);
-  double coordinateScale(int coordinate) const;
 
   sdk::ModelSession* session_;
   QComboBox* jointBox_;
