@@ -13,61 +13,35 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <algorithm>
-#include <cmath>
+#include <optional>
 
-#include "reconsim/io/SegmentSurface.h"
-#include "reconsim/model/MusclePath.h"
-#include "reconsim/model/Units.h"
 #include "reconsim/sdk/ModelSession.h"
-#include "reconsim/surgery/AttachToBone.h"
+#include "reconsim/sdk/ToolWidgets.h"
 
 namespace reconsim::muscle_editor {
 
 namespace {
-constexpr double kMillimetresPerMetre = 1000.0;
 const char* const kAxisNames[3] = {"x", "y", "z"};
-
-// The parameters the editor shows, in the order of parameterEdits_.
-struct ParameterField {
-  MuscleParameter parameter;
-  const char* name;  // objectName suffix (the later dialect's keyword)
-  const char* label;
-  double scale;      // display units per SI unit
-  const char* unit;  // of the API field (docs/glossary.md)
-};
-const ParameterField kParameters[5] = {
-    {MuscleParameter::MaxForce, "max_force", "Peak force (N)", 1.0, "N"},
-    {MuscleParameter::OptimalFiberLength, "optimal_fiber_length", "Optimal fiber length (mm)",
-     kMillimetresPerMetre, "m"},
-    {MuscleParameter::TendonSlackLength, "tendon_slack_length", "Tendon slack length (mm)",
-     kMillimetresPerMetre, "m"},
-    {MuscleParameter::PennationAngle, "pennation_angle", "Pennation angle (deg)",
-     radians_to_degrees(1.0), "deg"},
-    {MuscleParameter::Activation, "activation", "Activation (0 to 1)", 1.0, "no unit, 0 to 1"},
-};
-
-QString shown(double value) {
-  return QString::number(value, 'g', 10);
-}
-
-bool readNumber(const QLineEdit* edit, double* value) {
-  bool ok = false;
-  const double v = edit->text().trimmed().toDouble(&ok);
-  if (!ok || !std::isfinite(v)) return false;
-  *value = v;
-  return true;
-}
-
-double coordinateScale(const Coordinate& c) {
-  return c.kind == CoordinateKind::Rotational ? radians_to_degrees(1.0) : kMillimetresPerMetre;
-}
 }  // namespace
 
 MuscleEditorWidget::MuscleEditorWidget(sdk::ModelSession* session, QWidget* parent)
     : QWidget(parent), session_(session) {
   setObjectName(QStringLiteral("muscleEditor"));
   auto* layout = new QVBoxLayout(this);
+  layout->addLayout(buildMusclePicker());
+  layout->addWidget(buildPointTable(), 1);
+  layout->addWidget(buildPointControls());
+  layout->addWidget(buildRangeControls());
+  layout->addWidget(buildParameterFields());
+  message_ = sdk::newErrorLabel(QStringLiteral("muscleMessage"), this);
+  layout->addWidget(message_);
 
+  connectChoosers();
+  connectSession();
+  rebuildLists();
+}
+
+QLayout* MuscleEditorWidget::buildMusclePicker() {
   auto* choose = new QHBoxLayout;
   groupBox_ = new QComboBox(this);
   groupBox_->setObjectName(QStringLiteral("groupCombo"));
@@ -81,8 +55,11 @@ MuscleEditorWidget::MuscleEditorWidget(sdk::ModelSession* session, QWidget* pare
   restore->setObjectName(QStringLiteral("restoreMuscle"));
   restore->setToolTip(tr("Back to the muscle as loaded"));
   choose->addWidget(restore);
-  layout->addLayout(choose);
+  connect(restore, &QPushButton::clicked, this, &MuscleEditorWidget::restoreMuscle);
+  return choose;
+}
 
+QTableWidget* MuscleEditorWidget::buildPointTable() {
   table_ = new QTableWidget(0, 5, this);
   table_->setObjectName(QStringLiteral("pointTable"));
   table_->setHorizontalHeaderLabels(
@@ -94,9 +71,11 @@ MuscleEditorWidget::MuscleEditorWidget(sdk::ModelSession* session, QWidget* pare
   table_->setSelectionMode(QAbstractItemView::ExtendedSelection);
   table_->setMinimumHeight(120);
   table_->setToolTip(tr("The path points, 1-based in Lua; positions in m (shown here in mm)"));
-  layout->addWidget(table_, 1);
+  return table_;
+}
 
-  // The current point: segment and position by typing.
+// The current point: segment and position by typing, steps, add, delete, attach.
+QGroupBox* MuscleEditorWidget::buildPointControls() {
   auto* point = new QGroupBox(tr("Point"), this);
   auto* pointGrid = new QGridLayout(point);
   pointGrid->addWidget(new QLabel(tr("Segment"), point), 0, 0);
@@ -115,6 +94,28 @@ MuscleEditorWidget::MuscleEditorWidget(sdk::ModelSession* session, QWidget* pare
     connect(positionEdits_[k], &QLineEdit::editingFinished, this,
             &MuscleEditorWidget::commitTypedPosition);
   }
+  addStepButtons(pointGrid, point);
+  auto* pointButtons = new QHBoxLayout;
+  auto* add = new QPushButton(tr("Add point"), point);
+  add->setObjectName(QStringLiteral("addPoint"));
+  add->setToolTip(tr("A new point halfway to the next one"));
+  auto* remove = new QPushButton(tr("Delete point"), point);
+  remove->setObjectName(QStringLiteral("deletePoint"));
+  attachButton_ = new QPushButton(tr("Attach to bone"), point);
+  attachButton_->setObjectName(QStringLiteral("attachToBone"));
+  attachButton_->setToolTip(tr("Move the point to the nearest place on its segment's bone"));
+  pointButtons->addWidget(add);
+  pointButtons->addWidget(remove);
+  pointButtons->addWidget(attachButton_);
+  pointGrid->addLayout(pointButtons, 5, 0, 1, 4);
+  connect(add, &QPushButton::clicked, this, &MuscleEditorWidget::addPoint);
+  connect(remove, &QPushButton::clicked, this, &MuscleEditorWidget::deletePoint);
+  connect(attachButton_, &QPushButton::clicked, this, &MuscleEditorWidget::attachToBone);
+  return point;
+}
+
+// The step size and a - and + button per axis (rows 3 and 4 of the point's grid).
+void MuscleEditorWidget::addStepButtons(QGridLayout* pointGrid, QWidget* point) {
   pointGrid->addWidget(new QLabel(tr("Step (mm)"), point), 3, 0);
   stepSize_ = new QDoubleSpinBox(point);
   stepSize_->setObjectName(QStringLiteral("stepSize"));
@@ -138,22 +139,10 @@ MuscleEditorWidget::MuscleEditorWidget(sdk::ModelSession* session, QWidget* pare
     }
     pointGrid->addLayout(steps, 4, 1 + k);
   }
-  auto* pointButtons = new QHBoxLayout;
-  auto* add = new QPushButton(tr("Add point"), point);
-  add->setObjectName(QStringLiteral("addPoint"));
-  add->setToolTip(tr("A new point halfway to the next one"));
-  auto* remove = new QPushButton(tr("Delete point"), point);
-  remove->setObjectName(QStringLiteral("deletePoint"));
-  attachButton_ = new QPushButton(tr("Attach to bone"), point);
-  attachButton_->setObjectName(QStringLiteral("attachToBone"));
-  attachButton_->setToolTip(tr("Move the point to the nearest place on its segment's bone"));
-  pointButtons->addWidget(add);
-  pointButtons->addWidget(remove);
-  pointButtons->addWidget(attachButton_);
-  pointGrid->addLayout(pointButtons, 5, 0, 1, 4);
-  layout->addWidget(point);
+}
 
-  // The current point's range (a via point counts only inside it).
+// The current point's range (a via point counts only inside it).
+QGroupBox* MuscleEditorWidget::buildRangeControls() {
   auto* range = new QGroupBox(tr("Range"), this);
   auto* rangeLayout = new QGridLayout(range);
   rangeCoordinate_ = new QComboBox(range);
@@ -176,31 +165,28 @@ MuscleEditorWidget::MuscleEditorWidget(sdk::ModelSession* session, QWidget* pare
   clearRangeButton->setToolTip(tr("Remove the range on this coordinate"));
   rangeLayout->addWidget(setRangeButton, 1, 2);
   rangeLayout->addWidget(clearRangeButton, 1, 3);
-  layout->addWidget(range);
+  connect(setRangeButton, &QPushButton::clicked, this, &MuscleEditorWidget::setRange);
+  connect(clearRangeButton, &QPushButton::clicked, this, &MuscleEditorWidget::clearRange);
+  return range;
+}
 
+QGroupBox* MuscleEditorWidget::buildParameterFields() {
   auto* parameters = new QGroupBox(tr("Parameters"), this);
   auto* form = new QFormLayout(parameters);
-  for (int i = 0; i < 5; ++i) {
+  for (int i = 0; i < MuscleEditorLogic::kParameterCount; ++i) {
     parameterEdits_[i] = new QLineEdit(parameters);
-    parameterEdits_[i]->setObjectName(QStringLiteral("param.") + kParameters[i].name);
+    parameterEdits_[i]->setObjectName(QStringLiteral("param.") +
+                                      MuscleEditorLogic::parameterFields()[i].name);
     // The label reads well; the tooltip names the field as scripts and files have it.
-    const ParameterField& field = kParameters[i];
-    parameterEdits_[i]->setToolTip(
-        field.scale == 1.0 || field.parameter == MuscleParameter::PennationAngle
-            ? tr("Lua: muscle.%1 (%2)").arg(field.name, field.unit)
-            : tr("Lua: muscle.%1 (%2; shown here in mm)").arg(field.name, field.unit));
-    form->addRow(tr(field.label), parameterEdits_[i]);
+    parameterEdits_[i]->setToolTip(MuscleEditorLogic::parameterToolTip(i));
+    form->addRow(MuscleEditorLogic::parameterLabel(i), parameterEdits_[i]);
     connect(parameterEdits_[i], &QLineEdit::editingFinished, this,
             [this, i] { commitParameter(i); });
   }
-  layout->addWidget(parameters);
+  return parameters;
+}
 
-  message_ = new QLabel(this);
-  message_->setObjectName(QStringLiteral("muscleMessage"));
-  message_->setWordWrap(true);
-  message_->setStyleSheet(QStringLiteral("color: #b00020"));
-  layout->addWidget(message_);
-
+void MuscleEditorWidget::connectChoosers() {
   connect(groupBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
     if (updating_) return;
     fillMuscleCombo();
@@ -219,20 +205,19 @@ MuscleEditorWidget::MuscleEditorWidget(sdk::ModelSession* session, QWidget* pare
   connect(rangeCoordinate_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
     if (!updating_) showPointFields();
   });
-  connect(add, &QPushButton::clicked, this, &MuscleEditorWidget::addPoint);
-  connect(remove, &QPushButton::clicked, this, &MuscleEditorWidget::deletePoint);
-  connect(attachButton_, &QPushButton::clicked, this, &MuscleEditorWidget::attachToBone);
-  connect(setRangeButton, &QPushButton::clicked, this, &MuscleEditorWidget::setRange);
-  connect(clearRangeButton, &QPushButton::clicked, this, &MuscleEditorWidget::clearRange);
-  connect(restore, &QPushButton::clicked, this, &MuscleEditorWidget::restoreMuscle);
+}
 
+void MuscleEditorWidget::connectSession() {
   connect(session_, &sdk::ModelSession::modelChanged, this, &MuscleEditorWidget::onModelChanged);
   connect(session_, &sdk::ModelSession::selectionChanged, this,
           &MuscleEditorWidget::onSessionSelection);
   connect(session_, &sdk::ModelSession::modelClosed, this, [this] {
     if (!session_->hasModel()) rebuildLists();
   });
-  rebuildLists();
+}
+
+MuscleEditorLogic MuscleEditorWidget::logic() const {
+  return MuscleEditorLogic(session_->model(), currentMuscle());
 }
 
 int MuscleEditorWidget::currentMuscle() const {
@@ -344,35 +329,21 @@ void MuscleEditorWidget::showMuscle() {
     table_->setRowCount(0);
     for (QLineEdit* e : parameterEdits_) e->clear();
   } else {
-    const Model& model = session_->model();
-    const Muscle& muscle = model.muscles[m];
-    table_->setRowCount(static_cast<int>(muscle.points.size()));
-    for (int k = 0; k < static_cast<int>(muscle.points.size()); ++k) {
-      const PathPoint& p = muscle.points[k];
-      auto set = [&](int column, const QString& text) {
+    const MuscleEditorLogic muscle = logic();
+    table_->setRowCount(muscle.pointCount());
+    for (int k = 0; k < muscle.pointCount(); ++k) {
+      const std::array<QString, 5> row = muscle.pointRow(k);
+      for (int column = 0; column < 5; ++column) {
         QTableWidgetItem* item = table_->item(k, column);
         if (!item) {
           item = new QTableWidgetItem;
           table_->setItem(k, column, item);
         }
-        item->setText(text);
-      };
-      set(0, QString::fromStdString(model.segments[p.segment].name));
-      for (int a = 0; a < 3; ++a) {
-        set(1 + a, QString::number(p.position[a] * kMillimetresPerMetre, 'f', 2));
+        item->setText(row[column]);
       }
-      QStringList ranges;
-      for (const CoordinateRange& r : p.ranges) {
-        const Coordinate& c = model.coordinates[r.coordinate];
-        const double s = coordinateScale(c);
-        ranges << QStringLiteral("%1 %2..%3")
-                      .arg(QString::fromStdString(c.name), shown(r.min * s), shown(r.max * s));
-      }
-      set(4, ranges.join(QStringLiteral("; ")));
     }
-    for (int i = 0; i < 5; ++i) {
-      parameterEdits_[i]->setText(
-          shown(model.parameter(m, kParameters[i].parameter) * kParameters[i].scale));
+    for (int i = 0; i < MuscleEditorLogic::kParameterCount; ++i) {
+      parameterEdits_[i]->setText(muscle.parameterText(i));
     }
     // The session's selected point, else the row shown before (an edit keeps it).
     int row = session_->selectedMuscle() == m ? session_->selectedPathPoint() : -1;
@@ -387,7 +358,6 @@ void MuscleEditorWidget::showMuscle() {
 }
 
 void MuscleEditorWidget::showPointFields() {
-  const int m = currentMuscle();
   const int k = currentPoint();
   const bool on = k >= 0;
   for (QLineEdit* e : positionEdits_) e->setEnabled(on);
@@ -398,23 +368,16 @@ void MuscleEditorWidget::showPointFields() {
     return;
   }
   const Model& model = session_->model();
-  const PathPoint& p = model.muscles[m].points[k];
+  const MuscleEditorLogic muscle = logic();
   updating_ = true;
-  for (int a = 0; a < 3; ++a)
-    positionEdits_[a]->setText(shown(p.position[a] * kMillimetresPerMetre));
-  segmentBox_->setCurrentIndex(p.segment);
+  for (int a = 0; a < 3; ++a) positionEdits_[a]->setText(muscle.positionText(k, a));
+  segmentBox_->setCurrentIndex(muscle.muscle().points[k].segment);
   const int c = rangeCoordinate_->currentIndex();
   if (c >= 0 && c < static_cast<int>(model.coordinates.size())) {
-    const double s = coordinateScale(model.coordinates[c]);
-    rangeUnit_->setText(model.coordinates[c].kind == CoordinateKind::Rotational ? tr("deg")
-                                                                                : tr("mm"));
-    rangeMin_->clear();
-    rangeMax_->clear();
-    for (const CoordinateRange& r : p.ranges) {
-      if (r.coordinate != c) continue;
-      rangeMin_->setText(shown(r.min * s));
-      rangeMax_->setText(shown(r.max * s));
-    }
+    rangeUnit_->setText(MuscleEditorLogic::coordinateUnit(model.coordinates[c]));
+    const std::array<QString, 2> range = muscle.rangeTexts(k, c);
+    rangeMin_->setText(range[0]);
+    rangeMax_->setText(range[1]);
   }
   updating_ = false;
 }
@@ -466,13 +429,20 @@ void MuscleEditorWidget::onSessionSelection() {
 }
 
 bool MuscleEditorWidget::apply(const Operation& operation) {
-  QString error;
-  if (!session_->apply(operation, &error)) {
+  if (!sdk::applyOrReport(session_, operation, message_)) {
+    showMuscle();  // the fields show the model again
+    return false;
+  }
+  return true;
+}
+
+// An edit the logic made: applied, or the reason it was refused shown.
+bool MuscleEditorWidget::applyOrShow(const std::optional<Operation>& edit, const QString& error) {
+  if (!error.isEmpty()) {
     showError(error);
     return false;
   }
-  message_->clear();
-  return true;
+  return edit && apply(*edit);
 }
 
 void MuscleEditorWidget::showError(const QString& message) {
@@ -482,41 +452,28 @@ void MuscleEditorWidget::showError(const QString& message) {
 
 void MuscleEditorWidget::commitTypedPosition() {
   if (updating_) return;
-  const int m = currentMuscle();
   const int k = currentPoint();
   if (k < 0) return;
-  const PathPoint& p = session_->model().muscles[m].points[k];
-  Eigen::Vector3d position;
-  for (int a = 0; a < 3; ++a) {
-    double typed = 0.0;
-    if (!readNumber(positionEdits_[a], &typed)) {
-      showError(tr("%1: \"%2\" is not a number").arg(kAxisNames[a], positionEdits_[a]->text()));
-      return;
-    }
-    // A field left as shown keeps the exact value (the text may be rounded).
-    position[a] = positionEdits_[a]->text().trimmed() == shown(p.position[a] * kMillimetresPerMetre)
-                      ? p.position[a]
-                      : typed / kMillimetresPerMetre;
-  }
-  if (position == p.position) return;  // editingFinished on a mere loss of focus
-  apply(MovePathPoint{session_->model().muscles[m].name, k, position});
+  std::array<QString, 3> typed;
+  for (int a = 0; a < 3; ++a) typed[a] = positionEdits_[a]->text();
+  QString error;
+  const std::optional<Operation> edit = logic().positionEdit(k, typed, &error);
+  applyOrShow(edit, error);
 }
 
 void MuscleEditorWidget::stepSelected(int axis, int direction) {
-  const int m = currentMuscle();
-  if (m < 0) return;
+  if (currentMuscle() < 0) return;
   std::vector<int> points = selectedPoints();
   if (points.empty() && currentPoint() >= 0) points.push_back(currentPoint());
-  if (points.empty()) {
-    showError(tr("Select a point to move"));
+  QString error;
+  const std::vector<Operation> moves =
+      logic().stepMoves(points, axis, direction, stepSize_->value(), &error);
+  if (!error.isEmpty()) {
+    showError(error);
     return;
   }
-  const double step = direction * stepSize_->value() / kMillimetresPerMetre;
-  const std::string name = session_->model().muscles[m].name;
-  for (int k : points) {
-    Eigen::Vector3d position = session_->model().muscles[m].points[k].position;
-    position[axis] += step;
-    if (!apply(MovePathPoint{name, k, position})) return;
+  for (const Operation& move : moves) {
+    if (!apply(move)) return;
   }
   // Keep the moved points selected.
   updating_ = true;
@@ -528,125 +485,63 @@ void MuscleEditorWidget::stepSelected(int axis, int direction) {
 }
 
 void MuscleEditorWidget::changeSegment(int segment) {
-  const int m = currentMuscle();
   const int k = currentPoint();
   if (k < 0 || segment < 0) return;
-  if (session_->model().muscles[m].points[k].segment == segment) return;
-  apply(SetPointSegment{session_->model().muscles[m].name, k,
-                        session_->model().segments[segment].name});
+  if (const std::optional<Operation> edit = logic().segmentChange(k, segment)) apply(*edit);
 }
 
 void MuscleEditorWidget::addPoint() {
   const int m = currentMuscle();
   if (m < 0) return;
-  const Model& model = session_->model();
-  const Muscle& muscle = model.muscles[m];
-  const int n = static_cast<int>(muscle.points.size());
-  // Halfway between the current point and the next (the last: the one before), in
-  // the current point's segment, placed where the two are now.
-  int a = std::max(0, currentPoint());
-  int b = a + 1;
-  if (b >= n) {
-    b = a;
-    a = a - 1;
-  }
-  if (a < 0) return;
-  const State& state = session_->state();
-  const Eigen::Vector3d middle = 0.5 * (point_in_root(session_->model(), muscle.points[a], state) +
-                                        point_in_root(session_->model(), muscle.points[b], state));
-  const int segment = muscle.points[currentPoint() >= 0 ? currentPoint() : a].segment;
-  const Eigen::Vector3d local = state.segment_to_root[segment].inverse().apply(middle);
-  if (apply(AddPathPoint{muscle.name, b, model.segments[segment].name, local})) {
-    session_->setSelection(m, b);
-  }
+  const std::optional<PointAddition> added =
+      logic().pointAddition(currentPoint(), session_->state());
+  if (added && apply(added->operation)) session_->setSelection(m, added->index);
 }
 
 void MuscleEditorWidget::deletePoint() {
   const int m = currentMuscle();
-  const int k = currentPoint();
-  if (k < 0) {
-    showError(tr("Select a point to delete"));
-    return;
-  }
-  if (apply(DeletePathPoint{session_->model().muscles[m].name, k})) {
-    session_->setSelection(m, -1);
-  }
+  if (m < 0) return showError(MuscleEditorLogic::selectPointToDelete());
+  QString error;
+  const std::optional<Operation> edit = logic().pointDeletion(currentPoint(), &error);
+  if (applyOrShow(edit, error)) session_->setSelection(m, -1);
 }
 
 void MuscleEditorWidget::attachToBone() {
-  const int m = currentMuscle();
-  const int k = currentPoint();
-  if (k < 0) {
-    showError(tr("Select a point to attach"));
-    return;
-  }
-  const Model& model = session_->model();
-  const PathPoint& point = model.muscles[m].points[k];
-  Operation move;
-  try {
-    // Read when asked (a few bones, milliseconds): the files may have changed.
-    const std::vector<BoneMesh> bones = read_segment_bones(
-        model, point.segment, bone_folders(session_->modelFolder().toStdString(), model.bone_path));
-    move = attach_point_to_bone(model, bones, model.muscles[m].name, k);
-  } catch (const std::exception& error) {
-    showError(tr("Cannot attach to the bone of %1: %2")
-                  .arg(QString::fromStdString(model.segments[point.segment].name),
-                       QString::fromUtf8(error.what())));
-    return;
-  }
-  apply(move);
+  if (currentMuscle() < 0) return showError(MuscleEditorLogic::selectPointToAttach());
+  QString error;
+  const std::optional<Operation> edit =
+      logic().boneAttachment(currentPoint(), session_->modelFolder().toStdString(), &error);
+  applyOrShow(edit, error);
 }
 
 void MuscleEditorWidget::setRange() {
-  const int m = currentMuscle();
-  const int k = currentPoint();
-  const int c = rangeCoordinate_->currentIndex();
-  if (k < 0 || c < 0) {
-    showError(tr("Select a point and a coordinate"));
-    return;
-  }
-  const Coordinate& coordinate = session_->model().coordinates[c];
-  double low = 0.0, high = 0.0;
-  if (!readNumber(rangeMin_, &low) || !readNumber(rangeMax_, &high)) {
-    showError(tr("The range needs two numbers (min and max)"));
-    return;
-  }
-  const double s = coordinateScale(coordinate);
-  apply(SetPointRange{session_->model().muscles[m].name, k, coordinate.name, low / s, high / s});
+  if (currentMuscle() < 0) return showError(MuscleEditorLogic::selectPointAndCoordinate());
+  QString error;
+  const std::optional<Operation> edit =
+      logic().rangeEdit(currentPoint(), rangeCoordinate_->currentIndex(), rangeMin_->text(),
+                        rangeMax_->text(), &error);
+  applyOrShow(edit, error);
 }
 
 void MuscleEditorWidget::clearRange() {
-  const int m = currentMuscle();
-  const int k = currentPoint();
-  const int c = rangeCoordinate_->currentIndex();
-  if (k < 0 || c < 0) {
-    showError(tr("Select a point and a coordinate"));
-    return;
-  }
-  apply(
-      ClearPointRange{session_->model().muscles[m].name, k, session_->model().coordinates[c].name});
+  if (currentMuscle() < 0) return showError(MuscleEditorLogic::selectPointAndCoordinate());
+  QString error;
+  const std::optional<Operation> edit =
+      logic().rangeClear(currentPoint(), rangeCoordinate_->currentIndex(), &error);
+  applyOrShow(edit, error);
 }
 
 void MuscleEditorWidget::commitParameter(int i) {
   if (updating_) return;
-  const int m = currentMuscle();
-  if (m < 0) return;
-  const ParameterField& field = kParameters[i];
-  const double current = session_->model().parameter(m, field.parameter);
-  if (parameterEdits_[i]->text().trimmed() == shown(current * field.scale)) return;
-  double typed = 0.0;
-  if (!readNumber(parameterEdits_[i], &typed)) {
-    showError(tr("%1: \"%2\" is not a number").arg(tr(field.label), parameterEdits_[i]->text()));
-    return;
-  }
-  apply(
-      SetMuscleParameter{session_->model().muscles[m].name, field.parameter, typed / field.scale});
+  if (currentMuscle() < 0) return;
+  QString error;
+  const std::optional<Operation> edit = logic().parameterEdit(i, parameterEdits_[i]->text(), &error);
+  applyOrShow(edit, error);
 }
 
 void MuscleEditorWidget::restoreMuscle() {
-  const int m = currentMuscle();
-  if (m < 0) return;
-  apply(RestoreMuscle{session_->model().muscles[m].name});
+  if (currentMuscle() < 0) return;
+  apply(logic().restore());
 }
 
 }  // namespace reconsim::muscle_editor

@@ -7,17 +7,25 @@
 //
 // Units at this edge: millimetres for positions and lengths, degrees for angles
 // (pennation, a rotational coordinate's range), newtons for force.
+//
+// What the fields show and what an edit becomes is MuscleEditorLogic's; this widget
+// shows it and forwards the operations.
 #pragma once
 
 #include <QString>
 #include <QWidget>
 #include <array>
+#include <optional>
 #include <vector>
 
+#include "MuscleEditorLogic.h"
 #include "reconsim/surgery/Operation.h"
 
 class QComboBox;
 class QDoubleSpinBox;
+class QGridLayout;
+class QGroupBox;
+class QLayout;
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -43,6 +51,16 @@ class MuscleEditorWidget : public QWidget {
   std::vector<int> selectedPoints() const;
 
  private:
+  // The constructor's parts, top to bottom.
+  QLayout* buildMusclePicker();        // group and muscle menus, Restore
+  QTableWidget* buildPointTable();     // the path points
+  QGroupBox* buildPointControls();     // segment, position, steps, add, delete, attach
+  void addStepButtons(QGridLayout* grid, QWidget* group);
+  QGroupBox* buildRangeControls();     // the current point's range
+  QGroupBox* buildParameterFields();   // peak force, lengths, pennation, activation
+  void connectChoosers();              // menus, table and segment
+  void connectSession();
+
   void onModelChanged(const sdk::ModelChange& change);
   void onSessionSelection();
   void rebuildLists();     // group and muscle menus, coordinates, segments
@@ -50,7 +68,10 @@ class MuscleEditorWidget : public QWidget {
   void showMuscle();       // the table and fields for the current muscle
   void showPointFields();  // the current point's fields
   void onTableSelection();
+  // The logic of the current muscle; only when currentMuscle() >= 0.
+  MuscleEditorLogic logic() const;
   bool apply(const Operation& operation);
+  bool applyOrShow(const std::optional<Operation>& edit, const QString& error);
   void showError(const QString& message);
   int currentPoint() const;
 
@@ -77,7 +98,7 @@ class MuscleEditorWidget : public QWidget {
   QLineEdit* rangeMin_;
   QLineEdit* rangeMax_;
   QLabel* rangeUnit_;
-  std::array<QLineEdit*, 5> parameterEdits_{};
+  std::array<QLineEdit*, MuscleEditorLogic::kParameterCount> parameterEdits_{};
   QLabel* message_;
   int shownMuscle_ = -1;   // the muscle the table shows
   bool updating_ = false;  // filling widgets: their signals are not the user's

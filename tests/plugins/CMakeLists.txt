@@ -15,3 +15,7 @@ endfunction()
 reconsim_tool_logic_test(test_joint_editor_logic
   SOURCES test_joint_editor_logic.cpp ${PROJECT_SOURCE_DIR}/plugins/joint_editor/JointEditorLogic.cpp
   LIBRARIES reconsim_surgery reconsim_io)
+reconsim_tool_logic_test(test_muscle_editor_logic
+  SOURCES test_muscle_editor_logic.cpp
+          ${PROJECT_SOURCE_DIR}/plugins/muscle_editor/MuscleEditorLogic.cpp
+  LIBRARIES reconsim_surgery reconsim_io)
