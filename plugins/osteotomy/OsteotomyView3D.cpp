@@ -33,6 +33,7 @@
 #include "reconsim/render/BoneGeometry.h"
 #include "reconsim/render/CameraPresets.h"
 #include "reconsim/render/ColorModes.h"
+#include "reconsim/sdk/ToolWidgets.h"
 
 namespace reconsim::osteotomy {
 
@@ -110,7 +111,38 @@ OsteotomyView3D::OsteotomyView3D(QWidget* parent) : QWidget(parent) {
   setObjectName(QStringLiteral("osteotomyView3D"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
+  layout->addLayout(buildDragModeBar());
+  layout->addWidget(buildView(), 1);
+  addBoneActors();
+  setUpPlaneWidget();
+  setUpBoxWidget();
+  status_ = new QLabel(this);
+  status_->setObjectName(QStringLiteral("view3dStatus"));
+  status_->setWordWrap(true);
+  layout->addWidget(status_);
+  note_ = sdk::newErrorLabel(QStringLiteral("view3dNote"), this);
+  note_->hide();
+  layout->addWidget(note_);
 
+  connect(planeButton_, &QToolButton::toggled, this, [this](bool on) {
+    if (on) setDragMode(DragMode::Plane);
+  });
+  connect(fragmentButton_, &QToolButton::toggled, this, [this](bool on) {
+    if (on) setDragMode(DragMode::Fragment);
+  });
+  connect(view_, &QOpenGLWidget::frameSwapped, this, [this] {
+    if (!cameraFitted_ && !bones_.empty()) {
+      // The first frame gives the widget its real size: fit the camera to it.
+      cameraFitted_ = true;
+      fitCamera();
+      render();
+    }
+  });
+  clear();
+}
+
+// Which of the two widgets a drag moves: the plane or the fragment.
+QLayout* OsteotomyView3D::buildDragModeBar() {
   auto* bar = new QHBoxLayout;
   bar->addWidget(new QLabel(tr("Drag"), this));
   planeButton_ = new QToolButton(this);
@@ -132,8 +164,10 @@ OsteotomyView3D::OsteotomyView3D(QWidget* parent) : QWidget(parent) {
   }
   planeButton_->setChecked(true);
   bar->addStretch(1);
-  layout->addLayout(bar);
+  return bar;
+}
 
+QWidget* OsteotomyView3D::buildView() {
   view_ = new QVTKOpenGLNativeWidget(this);
   view_->setObjectName(QStringLiteral("osteotomyVtk"));
   window_->SetMultiSamples(0);  // as the viewer: see prepareApplication() in the host
@@ -146,8 +180,11 @@ OsteotomyView3D::OsteotomyView3D(QWidget* parent) : QWidget(parent) {
   renderer_->SetBackground2(0.36, 0.40, 0.47);
   renderer_->GradientBackgroundOn();
   window_->AddRenderer(renderer_);
-  layout->addWidget(view_, 1);
+  return view_;
+}
 
+// The fixed and the moving fragment, hidden until there are bones.
+void OsteotomyView3D::addBoneActors() {
   const double bone[3] = {render::kBoneColor.r, render::kBoneColor.g, render::kBoneColor.b};
   for (vtkActor* actor : {fixedActor_.Get(), movingActor_.Get()}) {
     vtkNew<vtkPolyDataMapper> mapper;
@@ -158,7 +195,9 @@ OsteotomyView3D::OsteotomyView3D(QWidget* parent) : QWidget(parent) {
   }
   bonePropertyLook(fixedActor_->GetProperty(), bone);
   bonePropertyLook(movingActor_->GetProperty(), kMovedColor);
+}
 
+void OsteotomyView3D::setUpPlaneWidget() {
   // The plane: its outline stays put around the bones, the plane may leave it (a typed
   // point outside the bones is kept as typed), and it does not scale.
   planeRepresentation_->SetPlaceFactor(kPlanePlaceFactor);
@@ -179,7 +218,9 @@ OsteotomyView3D::OsteotomyView3D(QWidget* parent) : QWidget(parent) {
   planeWidget_->AddObserver(vtkCommand::InteractionEvent, this,
                             &OsteotomyView3D::onPlaneInteraction);
   planeWidget_->AddObserver(vtkCommand::EndInteractionEvent, this, &OsteotomyView3D::onPlaneEnd);
+}
 
+void OsteotomyView3D::setUpBoxWidget() {
   // The fragment's box: a rigid motion only.
   boxRepresentation_->SetPlaceFactor(kBoxPlaceFactor);
   boxRepresentation_->GetOutlineProperty()->SetColor(kMovedColor[0], kMovedColor[1],
@@ -195,33 +236,6 @@ OsteotomyView3D::OsteotomyView3D(QWidget* parent) : QWidget(parent) {
   boxWidget_->AddObserver(vtkCommand::StartInteractionEvent, this, &OsteotomyView3D::onBoxStart);
   boxWidget_->AddObserver(vtkCommand::InteractionEvent, this, &OsteotomyView3D::onBoxInteraction);
   boxWidget_->AddObserver(vtkCommand::EndInteractionEvent, this, &OsteotomyView3D::onBoxEnd);
-
-  status_ = new QLabel(this);
-  status_->setObjectName(QStringLiteral("view3dStatus"));
-  status_->setWordWrap(true);
-  layout->addWidget(status_);
-  note_ = new QLabel(this);
-  note_->setObjectName(QStringLiteral("view3dNote"));
-  note_->setWordWrap(true);
-  note_->setStyleSheet(QStringLiteral("color: #b00020"));
-  note_->hide();
-  layout->addWidget(note_);
-
-  connect(planeButton_, &QToolButton::toggled, this, [this](bool on) {
-    if (on) setDragMode(DragMode::Plane);
-  });
-  connect(fragmentButton_, &QToolButton::toggled, this, [this](bool on) {
-    if (on) setDragMode(DragMode::Fragment);
-  });
-  connect(view_, &QOpenGLWidget::frameSwapped, this, [this] {
-    if (!cameraFitted_ && !bones_.empty()) {
-      // The first frame gives the widget its real size: fit the camera to it.
-      cameraFitted_ = true;
-      fitCamera();
-      render();
-    }
-  });
-  clear();
 }
 
 OsteotomyView3D::~OsteotomyView3D() {

@@ -25,6 +25,7 @@
 #include "reconsim/model/BoneMesh.h"
 
 class QLabel;
+class QLayout;
 class QToolButton;
 class QVTKOpenGLNativeWidget;
 class vtkActor;
@@ -89,6 +90,13 @@ class OsteotomyView3D : public QWidget {
   void fragmentDragged(const Eigen::Isometry3d& moved);
 
  private:
+  // The constructor's parts.
+  QLayout* buildDragModeBar();
+  QWidget* buildView();
+  void addBoneActors();
+  void setUpPlaneWidget();  // the cutting plane (vtkImplicitPlaneWidget2)
+  void setUpBoxWidget();    // the moving fragment's box, rigid motions only
+
   void recut();
   void placeBox();
   void updateWidgets();  // enables the widget of the mode when it has something to hold

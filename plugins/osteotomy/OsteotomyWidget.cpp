@@ -24,6 +24,7 @@
 #include "reconsim/model/Kinematics.h"
 #include "reconsim/model/Units.h"
 #include "reconsim/sdk/ModelSession.h"
+#include "reconsim/sdk/ToolWidgets.h"
 #include "reconsim/surgery/Osteotomy.h"
 
 namespace reconsim::osteotomy {
@@ -102,7 +103,34 @@ OsteotomyWidget::OsteotomyWidget(sdk::ModelSession* session, QWidget* parent)
     : QWidget(parent), session_(session), momentBefore_(kNaN), momentAfter_(kNaN) {
   setObjectName(QStringLiteral("osteotomyTool"));
   auto* layout = new QVBoxLayout(this);
+  layout->addLayout(buildBonePicker());
+  layout->addWidget(buildPlaneFields());
+  layout->addWidget(buildRepositionFields());
+  view3d_ = new OsteotomyView3D(this);
+  layout->addWidget(view3d_, 2);
+  preview_ = new OsteotomyPreview(this);
+  preview_->setObjectName(QStringLiteral("osteotomyPreview"));
+  layout->addWidget(preview_);
+  applyButton_ = new QPushButton(tr("Apply osteotomy"), this);
+  applyButton_->setObjectName(QStringLiteral("applyOsteotomy"));
+  applyButton_->setToolTip(tr("Cut and reposition (one undoable edit)"));
+  layout->addWidget(applyButton_);
+  message_ = sdk::newErrorLabel(QStringLiteral("osteotomyMessage"), this);
+  layout->addWidget(message_);
+  layout->addWidget(buildEffectPanel(), 1);
 
+  connectFields();
+  connectSession();
+
+  // A sensible start: no repositioning, a rotation about the plane's normal.
+  updating_ = true;
+  setTriple(translationEdits_, Eigen::Vector3d::Zero(), 1.0);
+  angleEdit_->setText(QStringLiteral("0"));
+  updating_ = false;
+  rebuildLists();
+}
+
+QLayout* OsteotomyWidget::buildBonePicker() {
   auto* bone = new QHBoxLayout;
   bone->addWidget(new QLabel(tr("Bone"), this));
   segmentBox_ = new QComboBox(this);
@@ -113,9 +141,15 @@ OsteotomyWidget::OsteotomyWidget(sdk::ModelSession* session, QWidget* parent)
   place->setObjectName(QStringLiteral("centerPlane"));
   place->setToolTip(tr("Put the plane halfway between the bone's joints, across the bone"));
   bone->addWidget(place);
-  layout->addLayout(bone);
+  connect(place, &QPushButton::clicked, this, [this] {
+    placeDefaultPlane();
+    refresh();
+  });
+  return bone;
+}
 
-  // The cutting plane, in the bone's frame.
+// The cutting plane, in the bone's frame, the side that moves and what moves with it.
+QGroupBox* OsteotomyWidget::buildPlaneFields() {
   auto* plane = new QGroupBox(tr("Cutting plane (segment frame)"), this);
   auto* planeGrid = new QGridLayout(plane);
   addTriple(planeGrid, 0, tr("Point (mm)"), QStringLiteral("plane.point"), pointEdits_, plane,
@@ -135,9 +169,11 @@ OsteotomyWidget::OsteotomyWidget(sdk::ModelSession* session, QWidget* parent)
   planLabel_->setObjectName(QStringLiteral("osteotomyPlan"));
   planLabel_->setWordWrap(true);
   planeGrid->addWidget(planLabel_, 3, 0, 1, 4);
-  layout->addWidget(plane);
+  return plane;
+}
 
-  // The repositioning of the moving fragment.
+// The repositioning of the moving fragment.
+QGroupBox* OsteotomyWidget::buildRepositionFields() {
   auto* move = new QGroupBox(tr("Reposition the fragment (segment frame)"), this);
   auto* moveGrid = new QGridLayout(move);
   addTriple(moveGrid, 0, tr("Translate (mm)"), QStringLiteral("translate"), translationEdits_, move,
@@ -152,26 +188,11 @@ OsteotomyWidget::OsteotomyWidget(sdk::ModelSession* session, QWidget* parent)
   moveGrid->addWidget(angleEdit_, 2, 1);
   addTriple(moveGrid, 3, tr("Pivot (mm)"), QStringLiteral("rotate.pivot"), pivotEdits_, move,
             tr("Lua: rotate = {pivot = {x, y, z}, ...}, in m (shown here in mm)"));
-  layout->addWidget(move);
+  return move;
+}
 
-  view3d_ = new OsteotomyView3D(this);
-  layout->addWidget(view3d_, 2);
-
-  preview_ = new OsteotomyPreview(this);
-  preview_->setObjectName(QStringLiteral("osteotomyPreview"));
-  layout->addWidget(preview_);
-
-  applyButton_ = new QPushButton(tr("Apply osteotomy"), this);
-  applyButton_->setObjectName(QStringLiteral("applyOsteotomy"));
-  applyButton_->setToolTip(tr("Cut and reposition (one undoable edit)"));
-  layout->addWidget(applyButton_);
-  message_ = new QLabel(this);
-  message_->setObjectName(QStringLiteral("osteotomyMessage"));
-  message_->setWordWrap(true);
-  message_->setStyleSheet(QStringLiteral("color: #b00020"));
-  layout->addWidget(message_);
-
-  // The live panel: before (the model as it is) and after (a copy with the cut).
+// The live panel: before (the model as it is) and after (a copy with the cut).
+QGroupBox* OsteotomyWidget::buildEffectPanel() {
   auto* effect = new QGroupBox(tr("Effect at the current pose"), this);
   auto* effectLayout = new QVBoxLayout(effect);
   auto* choose = new QHBoxLayout;
@@ -198,8 +219,11 @@ OsteotomyWidget::OsteotomyWidget(sdk::ModelSession* session, QWidget* parent)
   lengthTable_->verticalHeader()->hide();
   lengthTable_->setMinimumHeight(100);
   effectLayout->addWidget(lengthTable_, 1);
-  layout->addWidget(effect, 1);
+  return effect;
+}
 
+// Every field and menu refreshes the plan, the previews and the panel.
+void OsteotomyWidget::connectFields() {
   for (auto* edits : {&pointEdits_, &normalEdits_, &translationEdits_, &axisEdits_, &pivotEdits_}) {
     for (QLineEdit* e : *edits) {
       connect(e, &QLineEdit::textChanged, this, [this] {
@@ -223,10 +247,6 @@ OsteotomyWidget::OsteotomyWidget(sdk::ModelSession* session, QWidget* parent)
   connect(view3d_, &OsteotomyView3D::planeDragged, this, &OsteotomyWidget::typeDraggedPlane);
   connect(view3d_, &OsteotomyView3D::fragmentDragged, this,
           &OsteotomyWidget::typeDraggedFragment);
-  connect(place, &QPushButton::clicked, this, [this] {
-    placeDefaultPlane();
-    refresh();
-  });
   connect(groupBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
     if (updating_) return;
     chooseGroup();
@@ -236,19 +256,14 @@ OsteotomyWidget::OsteotomyWidget(sdk::ModelSession* session, QWidget* parent)
     if (!updating_) refresh();
   });
   connect(applyButton_, &QPushButton::clicked, this, &OsteotomyWidget::applyOsteotomy);
+}
 
+void OsteotomyWidget::connectSession() {
   connect(session_, &sdk::ModelSession::modelChanged, this, &OsteotomyWidget::onModelChanged);
   connect(session_, &sdk::ModelSession::poseChanged, this, &OsteotomyWidget::refresh);
   connect(session_, &sdk::ModelSession::modelClosed, this, [this] {
     if (!session_->hasModel()) rebuildLists();
   });
-
-  // A sensible start: no repositioning, a rotation about the plane's normal.
-  updating_ = true;
-  setTriple(translationEdits_, Eigen::Vector3d::Zero(), 1.0);
-  angleEdit_->setText(QStringLiteral("0"));
-  updating_ = false;
-  rebuildLists();
 }
 
 void OsteotomyWidget::onModelChanged(const sdk::ModelChange& change) {
@@ -568,11 +583,7 @@ void OsteotomyWidget::applyOsteotomy() {
     message_->setText(error);
     return;
   }
-  if (!session_->apply(*op, &error)) {
-    message_->setText(error);
-    return;
-  }
-  message_->clear();
+  sdk::applyOrReport(session_, *op, message_);
 }
 
 }  // namespace reconsim::osteotomy

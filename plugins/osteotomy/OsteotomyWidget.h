@@ -21,6 +21,8 @@
 #include "reconsim/surgery/Operation.h"
 
 class QComboBox;
+class QGroupBox;
+class QLayout;
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -53,6 +55,14 @@ class OsteotomyWidget : public QWidget {
   Q_INVOKABLE double lengthChange(const QString& muscle) const;
 
  private:
+  // The constructor's parts, top to bottom.
+  QLayout* buildBonePicker();            // the bone and Center plane
+  QGroupBox* buildPlaneFields();         // point, normal, moving side, what moves
+  QGroupBox* buildRepositionFields();    // translation and rotation of the fragment
+  QGroupBox* buildEffectPanel();         // moment and lengths before and after
+  void connectFields();
+  void connectSession();
+
   void onModelChanged(const sdk::ModelChange& change);
   void rebuildLists();       // segments, groups, coordinates
   void placeDefaultPlane();  // halfway between the bone's joints, normal along it
