@@ -41,7 +41,28 @@ MotionPlayerWidget::MotionPlayerWidget(sdk::ModelSession* session, QWidget* pare
     : QWidget(parent), session_(session) {
   setObjectName(QStringLiteral("motionPlayer"));
   auto* layout = new QVBoxLayout(this);
+  layout->addLayout(buildMotionBar());
+  layout->addLayout(buildTransport());
+  layout->addLayout(buildPlayOptions());
+  // Hidden until asked for (or until the mapping does not bind): the transport bar stays
+  // small beside the viewer.
+  QWidget* mapping = buildMappingPanel();
+  status_ = new QLabel(this);
+  status_->setObjectName(QStringLiteral("status"));
+  status_->setWordWrap(true);
+  status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  layout->addWidget(status_);
+  layout->addWidget(mapping, 1);
+  mapping->setVisible(false);
+  layout->addStretch(0);
 
+  connectControls();
+  connectSession();
+  showMotion();
+}
+
+// Open, the motion's name, and the button that shows the mapping.
+QLayout* MotionPlayerWidget::buildMotionBar() {
   auto* top = new QHBoxLayout;
   openButton_ = new QPushButton(tr("Open motion..."), this);
   openButton_->setObjectName(QStringLiteral("openMotion"));
@@ -55,8 +76,11 @@ MotionPlayerWidget::MotionPlayerWidget(sdk::ModelSession* session, QWidget* pare
   mappingButton_->setCheckable(true);
   mappingButton_->setToolTip(tr("Show how the motion's columns drive the model's coordinates"));
   top->addWidget(mappingButton_);
-  layout->addLayout(top);
+  return top;
+}
 
+// Play/Pause and the time slider.
+QLayout* MotionPlayerWidget::buildTransport() {
   auto* transport = new QHBoxLayout;
   playButton_ = new QPushButton(tr("Play"), this);
   playButton_->setObjectName(QStringLiteral("playPause"));
@@ -65,8 +89,11 @@ MotionPlayerWidget::MotionPlayerWidget(sdk::ModelSession* session, QWidget* pare
   slider_->setObjectName(QStringLiteral("timeSlider"));
   slider_->setToolTip(tr("Drag to scrub through the motion's frames"));
   transport->addWidget(slider_, 1);
-  layout->addLayout(transport);
+  return transport;
+}
 
+// The frame and time, the speed and Loop.
+QLayout* MotionPlayerWidget::buildPlayOptions() {
   auto* options = new QHBoxLayout;
   timeLabel_ = new QLabel(this);
   timeLabel_->setObjectName(QStringLiteral("timeLabel"));
@@ -84,10 +111,11 @@ MotionPlayerWidget::MotionPlayerWidget(sdk::ModelSession* session, QWidget* pare
   loopBox_->setObjectName(QStringLiteral("loop"));
   loopBox_->setChecked(playback_.loop());
   options->addWidget(loopBox_);
-  layout->addLayout(options);
+  return options;
+}
 
-  // Hidden until asked for (or until the mapping does not bind): the transport bar stays
-  // small beside the viewer.
+// The mapping as text, its buttons and its error line.
+QWidget* MotionPlayerWidget::buildMappingPanel() {
   mappingPanel_ = new QGroupBox(tr("Motion columns -> model coordinates"), this);
   mappingPanel_->setObjectName(QStringLiteral("mappingPanel"));
   auto* mapping = mappingPanel_;
@@ -121,15 +149,10 @@ MotionPlayerWidget::MotionPlayerWidget(sdk::ModelSession* session, QWidget* pare
   mappingError_->setStyleSheet(QLatin1String(kErrorStyle));
   mappingError_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   mappingLayout->addWidget(mappingError_);
-  status_ = new QLabel(this);
-  status_->setObjectName(QStringLiteral("status"));
-  status_->setWordWrap(true);
-  status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  layout->addWidget(status_);
-  layout->addWidget(mapping, 1);
-  mapping->setVisible(false);
-  layout->addStretch(0);
+  return mapping;
+}
 
+void MotionPlayerWidget::connectControls() {
   timer_.setInterval(kTickMs);
   timer_.setTimerType(Qt::PreciseTimer);
   connect(&timer_, &QTimer::timeout, this, &MotionPlayerWidget::tick);
@@ -150,14 +173,15 @@ MotionPlayerWidget::MotionPlayerWidget(sdk::ModelSession* session, QWidget* pare
   });
   connect(loadMappingButton_, &QPushButton::clicked, this, &MotionPlayerWidget::loadMappingFile);
   connect(mappingButton_, &QPushButton::toggled, this, &MotionPlayerWidget::showMappingPanel);
+}
 
+void MotionPlayerWidget::connectSession() {
   connect(session_, &sdk::ModelSession::modelChanged, this, &MotionPlayerWidget::onModelChanged);
   connect(session_, &sdk::ModelSession::modelClosed, this, [this] {
     if (session_->hasModel()) return;
     pause();
     showMotion();
   });
-  showMotion();
 }
 
 bool MotionPlayerWidget::openMotion(const QString& path) {

@@ -14,6 +14,7 @@
 class QCheckBox;
 class QDoubleSpinBox;
 class QLabel;
+class QLayout;
 class QPlainTextEdit;
 class QPushButton;
 class QSlider;
@@ -48,6 +49,14 @@ class MotionPlayerWidget : public QWidget {
   const MotionPlayback& playback() const { return playback_; }
 
  private:
+  // The constructor's parts, top to bottom.
+  QLayout* buildMotionBar();
+  QLayout* buildTransport();
+  QLayout* buildPlayOptions();
+  QWidget* buildMappingPanel();
+  void connectControls();  // the transport, the options and the mapping's buttons
+  void connectSession();
+
   void chooseMotion();  // the file dialog
   void loadMappingFile();
   void tick();

@@ -50,14 +50,30 @@ PlotMakerWidget::PlotMakerWidget(sdk::ModelSession* session, QWidget* parent)
   layout->setContentsMargins(0, 0, 0, 0);
   auto* splitter = new QSplitter(Qt::Horizontal, this);
   layout->addWidget(splitter);
+  splitter->addWidget(buildSpecPanel(splitter));
+  splitter->addWidget(buildChartColumn(splitter));
+  splitter->setStretchFactor(0, 0);
+  splitter->setStretchFactor(1, 1);
+  splitter->setSizes({240, 620});
 
+  connectPanelAndChart();
+  connectSession();
+  rebuildChoices();
+  schedule(true);
+}
+
+// What to plot (PlotSpecPanel), scrolled, so the dock can be low.
+QWidget* PlotMakerWidget::buildSpecPanel(QWidget* splitter) {
   auto* scroll = new QScrollArea(splitter);
   panel_ = new PlotSpecPanel(scroll);
   scroll->setWidget(panel_);
   scroll->setWidgetResizable(true);
   scroll->setMinimumWidth(150);
-  splitter->addWidget(scroll);
+  return scroll;
+}
 
+// The chart, its readout and notice line, and the buttons under them.
+QWidget* PlotMakerWidget::buildChartColumn(QWidget* splitter) {
   auto* right = new QWidget(splitter);
   auto* column = new QVBoxLayout(right);
   column->setContentsMargins(0, 0, 0, 0);
@@ -78,7 +94,12 @@ PlotMakerWidget::PlotMakerWidget(sdk::ModelSession* session, QWidget* parent)
   message_->setStyleSheet(QStringLiteral("color: #a04000;"));
   message_->hide();
   column->addWidget(message_);
+  column->addLayout(buildSnapshotBar(right));
+  return right;
+}
 
+// The snapshot's name, Snapshot, Clear and Export.
+QLayout* PlotMakerWidget::buildSnapshotBar(QWidget* right) {
   auto* buttons = new QHBoxLayout;
   snapshotName_ = new QLineEdit(QStringLiteral("before"), right);
   snapshotName_->setObjectName(QStringLiteral("snapshotName"));
@@ -97,7 +118,14 @@ PlotMakerWidget::PlotMakerWidget(sdk::ModelSession* session, QWidget* parent)
   QPushButton* clear = addButton(QStringLiteral("clearSnapshots"), tr("Clear"),
                                  tr("Remove the kept curves (snapshots)"));
   buttons->addStretch(1);
-  // One button with a menu keeps the dock narrow beside the viewer.
+  buttons->addWidget(buildExportButton(right));
+  connect(snapshot, &QPushButton::clicked, this, [this] { takeSnapshot(snapshotName_->text()); });
+  connect(clear, &QPushButton::clicked, this, &PlotMakerWidget::clearSnapshots);
+  return buttons;
+}
+
+// One button with a menu of formats keeps the dock narrow beside the viewer.
+QToolButton* PlotMakerWidget::buildExportButton(QWidget* right) {
   auto* exportButton = new QToolButton(right);
   exportButton->setObjectName(QStringLiteral("export"));
   exportButton->setText(tr("Export"));
@@ -105,7 +133,6 @@ PlotMakerWidget::PlotMakerWidget(sdk::ModelSession* session, QWidget* parent)
   exportButton->setPopupMode(QToolButton::InstantPopup);
   auto* exportMenu = new QMenu(exportButton);
   exportButton->setMenu(exportMenu);
-  buttons->addWidget(exportButton);
   struct Format {
     const char* name;
     const char* label;
@@ -126,14 +153,10 @@ PlotMakerWidget::PlotMakerWidget(sdk::ModelSession* session, QWidget* parent)
     connect(action, &QAction::triggered, this,
             [this, extension, filter] { exportWithDialog(extension, filter); });
   }
-  column->addLayout(buttons);
-  splitter->addWidget(right);
-  splitter->setStretchFactor(0, 0);
-  splitter->setStretchFactor(1, 1);
-  splitter->setSizes({240, 620});
+  return exportButton;
+}
 
-  connect(snapshot, &QPushButton::clicked, this, [this] { takeSnapshot(snapshotName_->text()); });
-  connect(clear, &QPushButton::clicked, this, &PlotMakerWidget::clearSnapshots);
+void PlotMakerWidget::connectPanelAndChart() {
   connect(panel_, &PlotSpecPanel::specChanged, this, [this] {
     specChanged_ = true;
     notice_.clear();  // the user has seen it and chosen anew
@@ -151,7 +174,9 @@ PlotMakerWidget::PlotMakerWidget(sdk::ModelSession* session, QWidget* parent)
     hoverX_.reset();
     showReadout();
   });
+}
 
+void PlotMakerWidget::connectSession() {
   refreshTimer_.setSingleShot(true);
   refreshTimer_.setInterval(0);
   connect(&refreshTimer_, &QTimer::timeout, this, &PlotMakerWidget::refresh);
@@ -161,8 +186,6 @@ PlotMakerWidget::PlotMakerWidget(sdk::ModelSession* session, QWidget* parent)
     rebuildChoices();
     schedule(true);
   });
-  rebuildChoices();
-  schedule(true);
 }
 
 PlotMakerWidget::~PlotMakerWidget() = default;

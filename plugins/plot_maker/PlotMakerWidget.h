@@ -20,7 +20,9 @@
 #include "reconsim/plot/PlotData.h"
 
 class QLabel;
+class QLayout;
 class QLineEdit;
+class QToolButton;
 
 namespace reconsim::sdk {
 class ModelSession;
@@ -74,6 +76,14 @@ class PlotMakerWidget : public QWidget {
   void plotUpdated();
 
  private:
+  // The constructor's parts, left to right and top to bottom.
+  QWidget* buildSpecPanel(QWidget* splitter);
+  QWidget* buildChartColumn(QWidget* splitter);
+  QLayout* buildSnapshotBar(QWidget* column);
+  QToolButton* buildExportButton(QWidget* column);
+  void connectPanelAndChart();
+  void connectSession();
+
   void onModelChanged(const sdk::ModelChange& change);
   void rebuildChoices();
   void schedule(bool recompute);

@@ -55,7 +55,27 @@ ViewerWidget::ViewerWidget(sdk::ModelSession* session, QWidget* parent)
   setObjectName(QStringLiteral("viewer"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(buildToolBar());
 
+  auto* splitter = new QSplitter(Qt::Vertical, this);
+  splitter->addWidget(buildView(splitter));
+  auto* scroll = new QScrollArea(splitter);
+  coordinates_ = new CoordinatePanel(session_, scroll);
+  scroll->setWidget(coordinates_);
+  scroll->setWidgetResizable(true);
+  splitter->addWidget(scroll);
+  splitter->setStretchFactor(0, 3);
+  splitter->setStretchFactor(1, 1);
+  splitter->setSizes({520, 250});  // room for all seven coordinates of the 1990 model
+  layout->addWidget(splitter);
+
+  connectControls();
+  connectSession();
+  rebuildScene();
+}
+
+// Camera preset, wireframe, colors, the groups shown, Screenshot.
+QToolBar* ViewerWidget::buildToolBar() {
   auto* bar = new QToolBar(this);
   viewBox_ = new QComboBox(bar);
   viewBox_->setObjectName(QStringLiteral("viewPreset"));
@@ -85,9 +105,11 @@ ViewerWidget::ViewerWidget(sdk::ModelSession* session, QWidget* parent)
       session_->reportProblem(QStringLiteral("viewer"), tr("could not write %1").arg(file));
     }
   });
-  layout->addWidget(bar);
+  return bar;
+}
 
-  auto* splitter = new QSplitter(Qt::Vertical, this);
+// The VTK view, with the trackball camera and the path point handle.
+QWidget* ViewerWidget::buildView(QWidget* splitter) {
   view_ = new QVTKOpenGLNativeWidget(splitter);
   view_->setObjectName(QStringLiteral("view"));
   window_->SetMultiSamples(0);  // see prepareApplication() in the host
@@ -97,6 +119,11 @@ ViewerWidget::ViewerWidget(sdk::ModelSession* session, QWidget* parent)
   view_->installEventFilter(this);
   vtkNew<vtkInteractorStyleTrackballCamera> style;
   window_->GetInteractor()->SetInteractorStyle(style);
+  setUpPointHandle();
+  return view_;
+}
+
+void ViewerWidget::setUpPointHandle() {
   // The path point handle: a small 3D cursor that moves in the view plane.
   handleRepresentation_->AllOff();
   handleRepresentation_->SetHandleSize(kHandlePixels);
@@ -110,17 +137,9 @@ ViewerWidget::ViewerWidget(sdk::ModelSession* session, QWidget* parent)
   handle_->AddObserver(vtkCommand::StartInteractionEvent, this, &ViewerWidget::onHandleStart);
   handle_->AddObserver(vtkCommand::InteractionEvent, this, &ViewerWidget::onHandleMoved);
   handle_->AddObserver(vtkCommand::EndInteractionEvent, this, &ViewerWidget::onHandleReleased);
-  splitter->addWidget(view_);
-  auto* scroll = new QScrollArea(splitter);
-  coordinates_ = new CoordinatePanel(session_, scroll);
-  scroll->setWidget(coordinates_);
-  scroll->setWidgetResizable(true);
-  splitter->addWidget(scroll);
-  splitter->setStretchFactor(0, 3);
-  splitter->setStretchFactor(1, 1);
-  splitter->setSizes({520, 250});  // room for all seven coordinates of the 1990 model
-  layout->addWidget(splitter);
+}
 
+void ViewerWidget::connectControls() {
   connect(view_, &QOpenGLWidget::frameSwapped, this, [this] {
     if (!viewFitted_ && scene_) {
       // The first frame gives the widget its real size: fit the camera to it.
@@ -147,7 +166,9 @@ ViewerWidget::ViewerWidget(sdk::ModelSession* session, QWidget* parent)
   });
   keyTimer_.setInterval(kKeyTickMs);
   connect(&keyTimer_, &QTimer::timeout, this, &ViewerWidget::stepHeldKeys);
+}
 
+void ViewerWidget::connectSession() {
   connect(session_, &sdk::ModelSession::modelChanged, this, &ViewerWidget::onModelChanged);
   connect(session_, &sdk::ModelSession::poseChanged, this, [this] {
     coordinates_->showPose();
@@ -157,7 +178,6 @@ ViewerWidget::ViewerWidget(sdk::ModelSession* session, QWidget* parent)
   connect(session_, &sdk::ModelSession::modelClosed, this, [this] {
     if (!session_->hasModel()) rebuildScene();
   });
-  rebuildScene();
 }
 
 ViewerWidget::~ViewerWidget() {

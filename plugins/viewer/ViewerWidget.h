@@ -24,6 +24,7 @@
 class QComboBox;
 class QCheckBox;
 class QMenu;
+class QToolBar;
 class QVTKOpenGLNativeWidget;
 class vtkGenericOpenGLRenderWindow;
 class vtkHandleWidget;
@@ -79,6 +80,13 @@ class ViewerWidget : public QWidget {
   bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
+  // The constructor's parts, top to bottom.
+  QToolBar* buildToolBar();
+  QWidget* buildView(QWidget* splitter);
+  void setUpPointHandle();  // the 3D cursor that drags the selected path point
+  void connectControls();   // the view's first frame and the tool bar's controls
+  void connectSession();
+
   void onModelChanged(const sdk::ModelChange& change);
   void rebuildScene();
   void showEmpty(bool empty);  // the blank renderer in the window, or not
