@@ -1,4 +1,4 @@
-#include "reconsim/render/RenderTestSupport.h"
+#include "render/RenderTestSupport.h"
 
 #include <vtkImageData.h>
 #include <vtkNew.h>

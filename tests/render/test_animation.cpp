@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "reconsim/render/RenderTestSupport.h"
+#include "render/RenderTestSupport.h"
 
 namespace reconsim::test {
 namespace {

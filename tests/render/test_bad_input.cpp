@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "reconsim/render/RenderTestSupport.h"
+#include "render/RenderTestSupport.h"
 
 namespace reconsim::test {
 namespace {

@@ -16,7 +16,7 @@
 #include "reconsim/io/ParseError.h"
 #include "reconsim/render/BoneGeometry.h"
 #include "reconsim/render/GeometrySearch.h"
-#include "reconsim/render/RenderTestSupport.h"
+#include "render/RenderTestSupport.h"
 
 namespace reconsim::test {
 namespace {

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "reconsim/render/Render.h"
-#include "reconsim/render/RenderTestSupport.h"
+#include "render/RenderTestSupport.h"
 
 namespace reconsim::test {
 namespace {

@@ -15,7 +15,7 @@
 #include <thread>
 
 #include "reconsim/render/PrivateDisplay.h"
-#include "reconsim/render/RenderTestSupport.h"
+#include "render/RenderTestSupport.h"
 
 namespace reconsim::test {
 namespace {

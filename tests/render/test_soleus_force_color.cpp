@@ -16,7 +16,7 @@
 #include "reconsim/model/MusclePath.h"
 #include "reconsim/render/ColorModes.h"
 #include "reconsim/render/ImageWriter.h"
-#include "reconsim/render/RenderTestSupport.h"
+#include "render/RenderTestSupport.h"
 #include "reconsim/render/Scene.h"
 
 namespace reconsim::test {

@@ -15,7 +15,7 @@
 #include "reconsim/model/MeshClosestPoint.h"
 #include "reconsim/model/MusclePath.h"
 #include "reconsim/surgery/AttachToBone.h"
-#include "reconsim/surgery/SurgeryFixture.h"
+#include "surgery/SurgeryFixture.h"
 
 namespace reconsim {
 namespace {

@@ -16,7 +16,7 @@
 #include "reconsim/model/Kinematics.h"
 #include "reconsim/model/Units.h"
 #include "reconsim/surgery/Osteotomy.h"
-#include "reconsim/surgery/SurgeryFixture.h"
+#include "surgery/SurgeryFixture.h"
 
 namespace reconsim {
 namespace {

@@ -11,7 +11,7 @@
 #include "reconsim/model/ModelCompare.h"
 #include "reconsim/model/MusclePath.h"
 #include "reconsim/model/MuscleTendon.h"
-#include "reconsim/surgery/SurgeryFixture.h"
+#include "surgery/SurgeryFixture.h"
 #include "reconsim/surgery/SurgerySession.h"
 
 namespace reconsim {

@@ -6,7 +6,7 @@
 
 #include "reconsim/model/Evaluation.h"
 #include "reconsim/model/Units.h"
-#include "reconsim/surgery/SurgeryFixture.h"
+#include "surgery/SurgeryFixture.h"
 
 namespace reconsim {
 namespace {

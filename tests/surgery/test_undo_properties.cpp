@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "reconsim/model/Units.h"
-#include "reconsim/surgery/SurgeryFixture.h"
+#include "surgery/SurgeryFixture.h"
 
 namespace reconsim {
 namespace {
