@@ -182,23 +182,30 @@ TEST(MuscleEditorLogic, SegmentChangeIsATransfer) {
 }
 
 TEST(MuscleEditorLogic, RangeIsTypedInDegrees) {
-  const MuscleEditorLogic sol = muscle("SOL");
+  // Rectus femoris's via point on the femur (point 2 in Lua).
+  const MuscleEditorLogic rf = muscle("RF");
   QString error;
-  const std::optional<Operation> range = sol.rangeEdit(
-      0, coordinate("knee_angle"), QStringLiteral("-90"), QStringLiteral("-10"), &error);
+  const std::optional<Operation> range = rf.rangeEdit(
+      1, coordinate("knee_angle"), QStringLiteral("-90"), QStringLiteral("-10"), &error);
   ASSERT_TRUE(range.has_value());
   const auto& set = std::get<SetPointRange>(*range);
   EXPECT_EQ(set.coordinate, "knee_angle");
   EXPECT_DOUBLE_EQ(set.min, degrees_to_radians(-90.0));
   EXPECT_DOUBLE_EQ(set.max, degrees_to_radians(-10.0));
   Model edited = applied(*range);
-  const MuscleEditorLogic shown(edited, edited.find_muscle("SOL"));
-  EXPECT_EQ(shown.rangeTexts(0, coordinate("knee_angle"))[0], QStringLiteral("-90"));
-  apply_operation(edited, shippedModel(), *shown.rangeClear(0, coordinate("knee_angle"), &error));
-  EXPECT_TRUE(muscleOf(edited, "SOL").points[0].ranges.empty());
+  const MuscleEditorLogic shown(edited, edited.find_muscle("RF"));
+  EXPECT_EQ(shown.rangeTexts(1, coordinate("knee_angle"))[0], QStringLiteral("-90"));
+  EXPECT_EQ(shown.rangeTexts(1, coordinate("knee_angle"))[1], QStringLiteral("-10"));
+  apply_operation(edited, shippedModel(), *shown.rangeClear(1, coordinate("knee_angle"), &error));
+  EXPECT_TRUE(muscleOf(edited, "RF").points[1].ranges.empty());
 
-  EXPECT_FALSE(sol.rangeEdit(0, coordinate("knee_angle"), QStringLiteral("-90"), QString(), &error));
+  EXPECT_FALSE(rf.rangeEdit(1, coordinate("knee_angle"), QStringLiteral("-90"), QString(), &error));
   EXPECT_EQ(error, QStringLiteral("The range needs two numbers (min and max)"));
+  // An end of the path cannot have a range: the model refuses the operation.
+  const std::optional<Operation> end = muscle("SOL").rangeEdit(
+      1, coordinate("knee_angle"), QStringLiteral("-90"), QStringLiteral("-10"), &error);
+  ASSERT_TRUE(end.has_value());
+  EXPECT_THROW(validate(shippedModel(), shippedModel(), *end), std::invalid_argument);
 }
 
 TEST(MuscleEditorLogic, ParametersAreTypedInDisplayUnits) {
