@@ -293,6 +293,81 @@ ResolvedMapping resolve_mapping(const CoordinateMapping& mapping, const Model& m
   return resolved;
 }
 
+bool motion_names_model_coordinates(const Model& model, const Motion& motion) {
+  return std::any_of(motion.names.begin(), motion.names.end(),
+                     [&](const std::string& column) { return model.find_coordinate(column) >= 0; });
+}
+
+CoordinateMapping default_coordinate_mapping(const Model& model, const Motion& motion) {
+  if (!motion_names_model_coordinates(model, motion)) return opensim_gait_to_lower_limb_1990();
+  CoordinateMapping identity;  // no entries: every column named like a coordinate drives it
+  identity.name = "identity by name";
+  return identity;
+}
+
+std::string default_coordinate_mapping_text(const Model& model, const Motion& motion) {
+  if (!motion_names_model_coordinates(model, motion)) return opensim_gait_to_lower_limb_1990_text();
+  return "# The motion's columns are named like the model's coordinates: each drives its\n"
+         "# coordinate as is (identity by name). Add 'COLUMN -> COORDINATE [scale S] [offset D]'\n"
+         "# lines to map other columns, 'COLUMN -> ignore' to leave one out.\n";
+}
+
+std::vector<int> clamped_frame_counts(const Model& model, const Motion& motion,
+                                      const ResolvedMapping& mapping) {
+  std::vector<int> counts(mapping.maps.size(), 0);
+  for (std::size_t k = 0; k < mapping.maps.size(); ++k) {
+    const ResolvedMap& map = mapping.maps[k];
+    for (std::size_t f = 0; f < motion.frame_count(); ++f) {
+      if (mapping.coordinate_value(model, motion, map, f) != map.unclamped(motion, f)) {
+        ++counts[k];
+      }
+    }
+  }
+  return counts;
+}
+
+std::vector<std::string> mapping_warnings(const ResolvedMapping& mapping,
+                                          const std::string& motion_name) {
+  std::vector<std::string> warnings;
+  auto joined = [](const std::vector<std::string>& names) {
+    std::string text;
+    for (const std::string& n : names) text += (text.empty() ? "" : ", ") + n;
+    return text;
+  };
+  if (!mapping.unused.empty()) {
+    warnings.push_back(motion_name + ": warning: " + std::to_string(mapping.unused.size()) +
+                       " column(s) drive nothing in the model: " + joined(mapping.unused));
+  }
+  if (!mapping.skipped.empty()) {
+    warnings.push_back(motion_name + ": warning: optional mapping entries without a column: " +
+                       joined(mapping.skipped));
+  }
+  if (!mapping.locked.empty()) {
+    warnings.push_back(motion_name + ": warning: mapped onto locked coordinates, not driven: " +
+                       joined(mapping.locked));
+  }
+  return warnings;
+}
+
+std::vector<std::string> clamping_warnings(const std::vector<std::string>& coordinates,
+                                           const std::vector<int>& clamped_frames,
+                                           std::size_t frame_count) {
+  std::vector<std::string> warnings;
+  for (std::size_t k = 0; k < coordinates.size() && k < clamped_frames.size(); ++k) {
+    if (clamped_frames[k] == 0) continue;
+    warnings.push_back("warning: " + coordinates[k] + " is outside its range in " +
+                       std::to_string(clamped_frames[k]) + " of " + std::to_string(frame_count) +
+                       " frames; clamped to the range there");
+  }
+  return warnings;
+}
+
+std::size_t motion_frame_at(const Motion& motion, double time) {
+  const auto after = std::upper_bound(motion.time.begin(), motion.time.end(), time);
+  return after == motion.time.begin() ? 0
+                                      : static_cast<std::size_t>(after - motion.time.begin()) - 1;
+}
+
 void apply_motion_frame(const Model& model, const Motion& motion, const ResolvedMapping& mapping,
                         std::size_t frame, State& state) {
   if (frame >= motion.frame_count()) throw std::out_of_range("no such motion frame");

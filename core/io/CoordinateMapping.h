@@ -59,6 +59,17 @@ CoordinateMapping opensim_gait_to_lower_limb_1990();
 // The same as the text a user starts editing from, with the reasons for each sign.
 std::string opensim_gait_to_lower_limb_1990_text();
 
+// The mapping a motion is played with when the user names none, one rule for every
+// player (`reconsim motion`, `animate --motion`, rs.motion, the motion player): when some
+// column is named like a coordinate of the model (a walk recorded for this model), identity
+// by name; otherwise OpenSim's gait models onto the 1990 lower limb (the walk through the
+// shipped model, whose coordinates have none of the walk's names).
+bool motion_names_model_coordinates(const Model& model, const Motion& motion);
+CoordinateMapping default_coordinate_mapping(const Model& model, const Motion& motion);
+// The same as the text a user starts editing from: for identity by name, remarks only
+// (no entries), saying how to add some; else opensim_gait_to_lower_limb_1990_text().
+std::string default_coordinate_mapping_text(const Model& model, const Motion& motion);
+
 // One column driving one coordinate, ready to apply: coordinate = scale * column_si +
 // offset_si, column_si = value / file_units_per_si (as every reader converts degrees).
 struct ResolvedMap {
@@ -88,6 +99,24 @@ struct ResolvedMapping {
 // nothing at all is driven.
 ResolvedMapping resolve_mapping(const CoordinateMapping& mapping, const Model& model,
                                 const Motion& motion);
+
+// How many of the motion's frames drive each mapped coordinate out of its range (and are
+// clamped there), in the order of mapping.maps. Counted once when a motion is bound, so
+// that a player warns once, not on every frame.
+std::vector<int> clamped_frame_counts(const Model& model, const Motion& motion,
+                                      const ResolvedMapping& mapping);
+
+// What a played motion warns of, as "warning: ..." lines: motion columns that drive nothing,
+// optional entries skipped, entries onto locked coordinates.
+std::vector<std::string> mapping_warnings(const ResolvedMapping& mapping,
+                                          const std::string& motion_name);
+// "warning: ..." lines for the coordinates a motion drove out of their range (clamped).
+std::vector<std::string> clamping_warnings(const std::vector<std::string>& coordinates,
+                                           const std::vector<int>& clamped_frames,
+                                           std::size_t frame_count);
+// The frame a player shows at `time`: the last frame at or before it, the first frame
+// before the motion starts and the last after it ends (0 for a motion without frames).
+std::size_t motion_frame_at(const Motion& motion, double time);
 
 // Sets the driven coordinates of `state` to the motion's frame (the other coordinates
 // keep their values). `state` must have been made for `model`.

@@ -8,22 +8,14 @@ namespace reconsim::motion_player {
 
 namespace {
 
-// What the identity rule says, as a mapping text: no entries, so every column named like a
-// coordinate drives it.
-const char* const kIdentityText =
-    "# The motion's columns are named like the model's coordinates: each drives its\n"
-    "# coordinate as is (identity by name). Add 'COLUMN -> COORDINATE [scale S] [offset D]'\n"
-    "# lines to map other columns, 'COLUMN -> ignore' to leave one out.\n";
-
 std::vector<ClampedCoordinate> clamped_coordinates(const Model& model, const Motion& motion,
                                                    const ResolvedMapping& mapping) {
+  const std::vector<int> counts = clamped_frame_counts(model, motion, mapping);
   std::vector<ClampedCoordinate> clamped;
-  for (const ResolvedMap& map : mapping.maps) {
-    int frames = 0;
-    for (std::size_t f = 0; f < motion.frame_count(); ++f) {
-      if (mapping.coordinate_value(model, motion, map, f) != map.unclamped(motion, f)) ++frames;
+  for (std::size_t k = 0; k < counts.size(); ++k) {
+    if (counts[k] > 0) {
+      clamped.push_back({model.coordinates[mapping.maps[k].coordinate].name, counts[k]});
     }
-    if (frames > 0) clamped.push_back({model.coordinates[map.coordinate].name, frames});
   }
   return clamped;
 }
@@ -31,10 +23,7 @@ std::vector<ClampedCoordinate> clamped_coordinates(const Model& model, const Mot
 }  // namespace
 
 std::string MotionPlayback::defaultMappingText(const Model& model, const Motion& motion) {
-  for (const std::string& column : motion.names) {
-    if (model.find_coordinate(column) >= 0) return kIdentityText;
-  }
-  return opensim_gait_to_lower_limb_1990_text();
+  return default_coordinate_mapping_text(model, motion);
 }
 
 void MotionPlayback::open(const std::string& path, const Model& model) {
@@ -119,10 +108,7 @@ void MotionPlayback::seekFrame(std::size_t frame) {
 }
 
 std::size_t MotionPlayback::frame() const {
-  if (!hasMotion()) return 0;
-  const auto after = std::upper_bound(motion_.time.begin(), motion_.time.end(), time_);
-  return after == motion_.time.begin() ? 0
-                                       : static_cast<std::size_t>(after - motion_.time.begin()) - 1;
+  return hasMotion() ? motion_frame_at(motion_, time_) : 0;
 }
 
 void MotionPlayback::setSpeed(double speed) {

@@ -30,9 +30,8 @@ class MotionPlayback {
   static constexpr double kMinSpeed = 0.1;
   static constexpr double kMaxSpeed = 4.0;
 
-  // The mapping a motion starts with, the rule of `reconsim motion`: when a column is
-  // named like a coordinate of the model (a walk of the same model), identity by name;
-  // otherwise OpenSim's gait models onto the 1990 lower limb. As the text the user edits.
+  // The mapping a motion starts with, as the text the user edits: the one rule of every
+  // player (default_coordinate_mapping_text, io/CoordinateMapping.h).
   static std::string defaultMappingText(const Model& model, const Motion& motion);
   // The name errors in a typed mapping are reported under ("mapping:LINE:COL: ...").
   static constexpr const char* kMappingName = "mapping";
