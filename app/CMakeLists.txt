@@ -16,20 +16,16 @@ add_library(reconsim_cli STATIC
 target_include_directories(reconsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reconsim_cli PUBLIC reconsim_io reconsim_script nlohmann_json::nlohmann_json
                       CLI11::CLI11)
-# Motions (reconsim motion, animate --motion, rs.motion): core/plot's series; plotted with the
-# render layer when it is built.
-target_sources(reconsim_cli PRIVATE cli/MotionArguments.cpp cli/MotionCommand.cpp
-               cli/LuaMotionFunctions.cpp)
-target_include_directories(reconsim_cli PRIVATE ${LUA_INCLUDE_DIR})
+# Motions (reconsim motion, animate --motion): core/plot's series; plotted with the render
+# layer when it is built.
+target_sources(reconsim_cli PRIVATE cli/MotionArguments.cpp cli/MotionCommand.cpp)
 target_link_libraries(reconsim_cli PUBLIC reconsim_plot)
-# Pictures (reconsim render/animate, rs.render/rs.animate) and plots (rs.plot,
-# rs.plot_data) with the render layer.
+# Pictures (reconsim render/animate) with the render layer, and for `reconsim run` the
+# picture library of the Lua API (rs.render, rs.animate, rs.plot), which it opens for
+# its scripts.
 if(TARGET reconsim_render)
-  target_sources(reconsim_cli PRIVATE cli/RenderCommand.cpp cli/LuaRenderFunctions.cpp
-                 cli/LuaPlotFunctions.cpp)
-  # PUBLIC: LuaRenderFunctions.h holds the Lua argument table the plot functions share.
-  target_include_directories(reconsim_cli PUBLIC ${LUA_INCLUDE_DIR})
-  target_link_libraries(reconsim_cli PUBLIC reconsim_render)
+  target_sources(reconsim_cli PRIVATE cli/RenderCommand.cpp)
+  target_link_libraries(reconsim_cli PUBLIC reconsim_render reconsim_render_lua)
   target_compile_definitions(reconsim_cli PUBLIC RECONSIM_HAVE_RENDER)
 endif()
 
@@ -95,7 +91,8 @@ add_library(reconsim_gui STATIC
   gui/widgets/PluginsDialog.cpp gui/widgets/LuaConsole.cpp gui/logic/DocumentScript.cpp
   gui/logic/ProcedureExport.cpp)
 set_target_properties(reconsim_gui PROPERTIES AUTOMOC ON)
-target_link_libraries(reconsim_gui PUBLIC reconsim_host_logic reconsim_cli VTK::GUISupportQt)
+target_link_libraries(reconsim_gui PUBLIC reconsim_host_logic reconsim_cli reconsim_render_lua
+                      VTK::GUISupportQt)
 target_compile_definitions(reconsim_gui PRIVATE RECONSIM_VERSION="${PROJECT_VERSION}")
 
 target_sources(reconsim_cli PRIVATE cli/PluginsCommand.cpp)

@@ -32,7 +32,6 @@ int main(int argc, char** argv) {
   app.footer("With no command (or `reconsim gui [MODEL...]`) the graphical host opens.");
   int status = 0;
   reconsim::add_all_commands(app, status);
-  reconsim::add_program_lua_functions();
 #ifdef RECONSIM_HAVE_RENDER
   // Osteotomies cut the bone surfaces too, in scripts and in the host.
   reconsim::render::install_osteotomy_bone_cutter();

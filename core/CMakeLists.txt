@@ -52,7 +52,10 @@ file(GLOB RECONSIM_SCRIPT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(reconsim_script ${RECONSIM_SCRIPT_SOURCES})
 target_include_directories(reconsim_script PUBLIC ${RECONSIM_CORE_INCLUDE_DIR})
 target_include_directories(reconsim_script PRIVATE ${LUA_INCLUDE_DIR})
-target_link_libraries(reconsim_script PUBLIC reconsim_io reconsim_surgery PRIVATE ${LUA_CXX_LIBRARY})
+# reconsim_plot for rs.plot_data and rs.motion (LuaPlotApi.h, LuaMotionApi.h): curves and
+# series need no VTK; the picture library that draws them is core/render/lua.
+target_link_libraries(reconsim_script PUBLIC reconsim_io reconsim_surgery reconsim_plot
+                      PRIVATE ${LUA_CXX_LIBRARY})
 
 # The VTK layers (no Qt): bone geometry, and the rendered scene of a model.
 if(RECONSIM_BUILD_RENDER)

@@ -24,6 +24,14 @@ find_package(pugixml REQUIRED)
 reconsim_add_test_suite(io reconsim_io pugixml::pugixml)
 reconsim_add_test_suite(engine reconsim_io)
 reconsim_add_test_suite(script reconsim_script)
+# The library tests write Lua functions of their own (test_lua_libraries.cpp).
+target_include_directories(test_script PRIVATE ${LUA_INCLUDE_DIR})
+# With the render layer the script tests open the picture library too (rs.render, rs.plot),
+# and the API reference test checks its names.
+if(TARGET reconsim_render_lua)
+  target_link_libraries(test_script PRIVATE reconsim_render_lua)
+  target_compile_definitions(test_script PRIVATE RECONSIM_HAVE_RENDER)
+endif()
 reconsim_add_test_suite(surgery reconsim_surgery reconsim_io)
 # The dependency rule of docs/architecture.md, read off every source file's includes.
 reconsim_add_test_suite(architecture)

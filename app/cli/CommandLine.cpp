@@ -1,9 +1,8 @@
 #include "cli/CommandLine.h"
 
 #include "cli/Commands.h"
-#include "cli/LuaMotionFunctions.h"
 #ifdef RECONSIM_HAVE_RENDER
-#include "cli/LuaRenderFunctions.h"
+#include "reconsim/render/lua/LuaRenderLibrary.h"
 #endif
 
 namespace reconsim {
@@ -25,11 +24,20 @@ void add_all_commands(CLI::App& app, int& status) {
 #endif
 }
 
-void add_program_lua_functions() {
-  add_motion_lua_functions();
+std::vector<LuaLibrary> program_lua_libraries() {
+  std::vector<LuaLibrary> libraries;
 #ifdef RECONSIM_HAVE_RENDER
-  add_render_lua_functions();
+  libraries.push_back(render::picture_lua_library());
 #endif
+  return libraries;
+}
+
+std::vector<LuaTableKeys> program_lua_table_keys() {
+  std::vector<LuaTableKeys> all = lua_table_keys();
+  for (const LuaLibrary& library : program_lua_libraries()) {
+    all.insert(all.end(), library.table_keys.begin(), library.table_keys.end());
+  }
+  return all;
 }
 
 }  // namespace reconsim

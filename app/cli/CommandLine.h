@@ -3,15 +3,21 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <vector>
+
+#include "reconsim/script/LuaLibrary.h"
 
 namespace reconsim {
 
 // Every subcommand this build has on `app`; each sets `status` when it runs.
 void add_all_commands(CLI::App& app, int& status);
 
-// The functions the program adds to the scripts' `reconsim` module (rs.motion, and
-// with the render layer rs.render, rs.animate, rs.plot, rs.plot_data), with their
-// table keys (LuaTableKeys.h). Call before running scripts.
-void add_program_lua_functions();
+// The Lua libraries `reconsim run` opens for its scripts beside the core's functions:
+// with the render layer, the pictures (rs.render, rs.animate, rs.plot).
+std::vector<LuaLibrary> program_lua_libraries();
+
+// Every table of options a script of `reconsim run` can pass: the core's and those of
+// program_lua_libraries() (LuaTableKeys.h).
+std::vector<LuaTableKeys> program_lua_table_keys();
 
 }  // namespace reconsim

@@ -1,6 +1,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "cli/CommandLine.h"
 #include "cli/Commands.h"
 #include "common/ResourcePaths.h"
 #include "reconsim/script/ScriptRunner.h"
@@ -41,6 +42,7 @@ void add_run_command(CLI::App& app, int& status) {
     for (const std::string& folder : o->read) {
       options.read_dirs.push_back(std::filesystem::absolute(folder).lexically_normal().string());
     }
+    options.libraries = program_lua_libraries();
     const ScriptResult result = ScriptRunner(options).run_file(o->script);
     if (!result.ok) std::cerr << result.error << "\n";
     status = result.ok ? 0 : 1;

@@ -23,3 +23,8 @@ target_link_libraries(reconsim_render
 vtk_module_autoinit(TARGETS reconsim_render MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore
   VTK::RenderingContextOpenGL2)
+
+# The picture library of the Lua API (rs.render, rs.animate, rs.plot): VTK through
+# reconsim_render, so not in reconsim_script; a program opens it through
+# ScriptOptions::libraries where its scripts may draw.
+add_subdirectory(lua)

@@ -1,3 +1,5 @@
+#include "reconsim/script/LuaMotionApi.h"
+#include "reconsim/script/LuaPlotApi.h"
 #include "reconsim/script/LuaApi.h"
 
 #include <algorithm>
@@ -479,6 +481,8 @@ const luaL_Reg kModuleFunctions[] = {{"load_default", protect<load_default>},
                                      {"write_json", protect<write_json>},
                                      {"output_folder", protect<output_folder>},
                                      {"document", protect<document>},
+                                     {"motion", protect<module_motion>},
+                                     {"plot_data", protect<module_plot_data>},
                                      {nullptr, nullptr}};
 
 }  // namespace
@@ -501,10 +505,6 @@ void open_reconsim_api(lua_State* L) {
 
   lua_createtable(L, 0, static_cast<int>(std::size(kModuleFunctions)));
   luaL_setfuncs(L, kModuleFunctions, 0);
-  for (const LuaModuleFunction& f : lua_module_extensions()) {
-    lua_pushcfunction(L, f.function);
-    lua_setfield(L, -2, f.name.c_str());
-  }
   lua_pushstring(L, kLuaApiVersion);
   lua_setfield(L, -2, "api_version");
 }

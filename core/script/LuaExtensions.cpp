@@ -1,32 +1,11 @@
 #include "reconsim/script/LuaExtensions.h"
 
-#include <algorithm>
 #include <filesystem>
 
 #include "reconsim/script/LuaBinding.h"
 #include "reconsim/script/ScriptRunner.h"
 
 namespace reconsim {
-
-namespace {
-std::vector<LuaModuleFunction>& extensions() {
-  static std::vector<LuaModuleFunction> registered;
-  return registered;
-}
-}  // namespace
-
-void add_lua_module_function(const std::string& name, int (*function)(lua_State* L)) {
-  auto& all = extensions();
-  const auto same = std::find_if(all.begin(), all.end(),
-                                 [&](const LuaModuleFunction& f) { return f.name == name; });
-  if (same != all.end()) {
-    same->function = function;
-  } else {
-    all.push_back({name, function});
-  }
-}
-
-const std::vector<LuaModuleFunction>& lua_module_extensions() { return extensions(); }
 
 LuaModelView check_lua_model(lua_State* L, int index) {
   lua::ScriptModel& m = *lua::check_model(L, index);

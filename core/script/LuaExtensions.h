@@ -1,13 +1,8 @@
-// Functions that layers above core/script add to the `reconsim` Lua module.
-//
-// The rendering layer may not be a dependency of core/script (ARCHITECTURE.md:
-// core/render and core/script are siblings), yet scripts should call
-// `rs.render{...}`. So the program that links both registers the functions here
-// before it runs scripts, and every ScriptRunner state then has them. The
-// helpers below give such a function what the built-in ones use: the model and
-// pose behind a Model argument, and the sandbox's rules for files. A function that
-// takes a table of options declares its keys (add_lua_table_keys, LuaTableKeys.h)
-// and checks them with check_lua_table_keys, as the built-in ones do.
+// What the functions of a Lua library (LuaLibrary.h) use, as the built-in ones do: the
+// model and pose behind a Model argument, the sandbox's rules for files, and the
+// conversion of C++ errors. A function that takes a table of options declares its keys
+// in its library (LuaLibrary::table_keys) and checks them with check_lua_table_keys, or
+// reads the table through LuaArgumentTable, which checks them.
 #pragma once
 
 #include <lauxlib.h>
@@ -16,21 +11,13 @@
 #include <string>
 #include <vector>
 
+#include "reconsim/script/LuaLibrary.h"
 #include "reconsim/script/LuaTableKeys.h"
 
 namespace reconsim {
 
 class Model;
 class State;
-
-struct LuaModuleFunction {
-  std::string name;                // reconsim.<name>
-  int (*function)(lua_State* L);  // a lua_CFunction; raise errors with luaL_error
-};
-
-// Adds (or replaces, by name) a module function for scripts run from now on.
-void add_lua_module_function(const std::string& name, int (*function)(lua_State* L));
-const std::vector<LuaModuleFunction>& lua_module_extensions();
 
 // The Model at stack index `index`, evaluated at its current pose (a Lua error
 // naming the argument when the value is not a Model). Valid until the script

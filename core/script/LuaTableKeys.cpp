@@ -7,12 +7,13 @@
 #include <stdexcept>
 
 #include "reconsim/model/NameSuggestion.h"
+#include "reconsim/script/LuaLibrary.h"
 
 namespace reconsim {
 
 namespace {
 
-// The core's functions (LuaApi.cpp, LuaSurgeryApi.cpp); docs/lua-api.md.
+// The core's functions (LuaApi.cpp, LuaSurgeryApi.cpp, ...); docs/lua-api.md.
 const LuaTableKeys kCoreTables[] = {
     {"Model:sweep",
      {"coordinate", "from", "to", "step", "quantity", "muscles", "group", "moment_coordinate"}},
@@ -22,12 +23,17 @@ const LuaTableKeys kCoreTables[] = {
      {"segment", "point", "normal", "moving", "translate", "rotate", "name", "joint", "bones",
       "keep_fiber_lengths"}},
     {"Model:osteotomy rotate", {"axis", "angle", "pivot"}},
+    // LuaMotionApi.cpp. `mapping = {COLUMN = {"NAME", scale =, ...}}`: the coordinate
+    // first, or named.
+    {"rs.motion",
+     {"model", "file", "quantity", "muscles", "mapping", "moment_coordinate", "csv", "sto", "plot",
+      "width", "height", "quiet"}},
+    {"rs.motion mapping entry", {"coordinate", "scale", "offset", "optional"}, 1},
+    // LuaPlotApi.cpp: what the curves are (rs.plot of core/render/lua takes these too).
+    {"rs.plot_data",
+     {"model", "quantity", "coordinate", "from", "to", "points", "muscles", "groups", "members",
+      "moment_coordinate", "sum"}},
 };
-
-std::vector<LuaTableKeys>& added_tables() {
-  static std::vector<LuaTableKeys> added;
-  return added;
-}
 
 std::string joined(const std::vector<std::string>& keys) {
   std::string text;
@@ -37,11 +43,14 @@ std::string joined(const std::vector<std::string>& keys) {
 
 // Optimal string alignment distance: insertions, deletions, substitutions and
 // transpositions of neighbours each count one.
-// The declaration of `function`, without copying the registry: checks run on every
-// call. An added declaration replaces the core's of the same name.
-const LuaTableKeys* find_table(const std::string& function) {
-  for (const LuaTableKeys& t : added_tables()) {
-    if (t.function == function) return &t;
+// The declaration of `function`, without copying the lists: checks run on every call.
+// A library opened in the state may declare a function the core declares too: its own
+// declaration wins, as its function replaced the core's.
+const LuaTableKeys* find_table(lua_State* L, const std::string& function) {
+  for (const LuaLibrary& library : opened_lua_libraries(L)) {
+    for (const LuaTableKeys& t : library.table_keys) {
+      if (t.function == function) return &t;
+    }
   }
   for (const LuaTableKeys& t : kCoreTables) {
     if (t.function == function) return &t;
@@ -52,29 +61,7 @@ const LuaTableKeys* find_table(const std::string& function) {
 }  // namespace
 
 std::vector<LuaTableKeys> lua_table_keys() {
-  std::vector<LuaTableKeys> all(std::begin(kCoreTables), std::end(kCoreTables));
-  for (const LuaTableKeys& t : added_tables()) {
-    const auto same = std::find_if(all.begin(), all.end(),
-                                   [&](const LuaTableKeys& c) { return c.function == t.function; });
-    if (same != all.end()) {
-      *same = t;
-    } else {
-      all.push_back(t);
-    }
-  }
-  return all;
-}
-
-void add_lua_table_keys(LuaTableKeys keys) {
-  auto& added = added_tables();
-  const auto same = std::find_if(added.begin(), added.end(), [&](const LuaTableKeys& t) {
-    return t.function == keys.function;
-  });
-  if (same != added.end()) {
-    *same = std::move(keys);
-  } else {
-    added.push_back(std::move(keys));
-  }
+  return std::vector<LuaTableKeys>(std::begin(kCoreTables), std::end(kCoreTables));
 }
 
 const std::vector<RenamedLuaKey>& renamed_lua_keys() {
@@ -111,7 +98,7 @@ std::string closest_key(const std::string& key, const std::vector<std::string>& 
 }
 
 void check_lua_table_keys(lua_State* L, int index, const std::string& function) {
-  const LuaTableKeys* table = find_table(function);
+  const LuaTableKeys* table = find_table(L, function);
   if (!table) throw std::logic_error(function + " declares no table keys (LuaTableKeys.h)");
   index = lua_absindex(L, index);
   if (lua_type(L, index) != LUA_TTABLE) {

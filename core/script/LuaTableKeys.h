@@ -5,8 +5,8 @@
 // check_lua_table_keys against its entry here, and the entries are what the
 // tests enumerate: each function is called with an unknown key, and each key must
 // be in docs/glossary.md. The core's functions are declared in LuaTableKeys.cpp;
-// the functions that layers above add (LuaExtensions.h) declare theirs with
-// add_lua_table_keys when they register.
+// a library that layers above add (LuaLibrary.h) declares its own in
+// LuaLibrary::table_keys, checked while it is open.
 //
 // Tables that are data rather than options are not declared: `m:set{NAME = value}`
 // (coordinate names), rs.write_json's value, rs.write_csv's result table,
@@ -27,11 +27,8 @@ struct LuaTableKeys {
   int positional = 0;             // integer keys 1..positional are accepted too
 };
 
-// Every declared table: the core's, then those added by layers above.
+// Every table the core declares (a library's are in its LuaLibrary::table_keys).
 std::vector<LuaTableKeys> lua_table_keys();
-
-// Declares (or replaces, by function name) the keys of a layer's function.
-void add_lua_table_keys(LuaTableKeys keys);
 
 // A key that an API version renamed: the old spelling is an error naming the new
 // one (cheaper and clearer than aliases that would have to be read everywhere).
@@ -43,7 +40,7 @@ struct RenamedLuaKey {
 const std::vector<RenamedLuaKey>& renamed_lua_keys();
 
 // Checks every key of the table at stack index `index` against the declared keys
-// of `function`. Throws std::invalid_argument (the protected call turns it into a
+// of `function` (the core's, or those of a library opened in `L`). Throws std::invalid_argument (the protected call turns it into a
 // Lua error) for the first bad key in sorted order, e.g.
 //   Model:sweep: unknown key 'corod' (did you mean 'coordinate'?); it takes
 //   coordinate, from, to, step, quantity, muscles, group, moment_coordinate

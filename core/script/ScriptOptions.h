@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "reconsim/script/LuaLibrary.h"
 #include "reconsim/surgery/Operation.h"
 #include "reconsim/surgery/ProcedureScript.h"
 
@@ -20,6 +21,10 @@ struct ScriptOptions {
   std::size_t max_memory_bytes = std::size_t{1} << 30;
   std::vector<std::string> arguments;  // the script's `arg` table (arg[1], ...)
   std::string default_model;           // what reconsim.load_default() loads
+
+  // Libraries of functions that layers above core/script add to the module (LuaLibrary.h),
+  // e.g. the pictures of core/render/lua: a script sees only those its runner was given.
+  std::vector<LuaLibrary> libraries;
 
   // Where print() and io.write() go; stdout when empty. A host shows them in its
   // console without redirecting the process's stdout.

@@ -14,6 +14,7 @@
 
 #include "reconsim/script/LuaApi.h"
 #include "reconsim/script/LuaExtensions.h"
+#include "reconsim/script/LuaLibrary.h"
 #include "reconsim/script/LuaRunApi.h"
 
 namespace reconsim {
@@ -72,7 +73,7 @@ void time_limit_hook(lua_State* L, lua_Debug*) {
 int traceback(lua_State* L) {
   const char* message = lua_tostring(L, 1);
   if (!message) message = luaL_tolstring(L, 1, nullptr);
-  luaL_traceback(L, L, message, 1);
+  luaL_traceback(L, L, with_missing_library_named(message).c_str(), 1);
   return 1;
 }
 
@@ -360,6 +361,8 @@ ScriptResult run_chunk(const ScriptOptions& options, const std::string& script_d
   lua_setfield(L, LUA_REGISTRYINDEX, kContextKey);
   open_sandboxed_libraries(L);
   open_reconsim_api(L);  // leaves the module table on the stack
+  // The sandbox's copy of the options lives as long as the state, as the list must.
+  open_lua_libraries(L, run.sandbox.options().libraries);
   lua_pushvalue(L, -1);
   lua_setglobal(L, "reconsim");
   lua_getfield(L, LUA_REGISTRYINDEX, "reconsim.loaded");

@@ -7,14 +7,15 @@ import pathlib
 
 # (name, what it holds, column, row): rows run from the top (programs) down.
 BOXES = [
-    ("app/cli", "command line, Lua functions of the program", 0, 0),
+    ("app/cli", "command line (CLI11)", 0, 0),
     ("app/gui", "main window, documents, host logic", 1, 0),
     ("plugins/*", "tools: viewer, editors, plot maker, ...", 2, 0),
+    ("core/render/lua", "Lua pictures: rs.render, rs.plot", 0, 1),
     ("app/common", "resource folders, plugin registry", 1, 1),
     ("app/sdk", "reconsim_sdk: the one shared library", 2, 1),
     ("core/render", "VTK scene, images, plots, bone cut", 0, 2),
     ("core/geometry", "VTK: surrogate bones", 1, 2),
-    ("core/script", "Lua 5.4 API and sandbox", 2, 2),
+    ("core/script", "Lua 5.4 API, sandbox, rs.motion", 2, 2),
     ("core/plot", "curves of a plot, motions", 0, 3),
     ("core/io", "SIMM and OpenSim files", 1, 3),
     ("core/surgery", "operations, undo, procedures", 2, 3),
@@ -24,12 +25,14 @@ BOXES = [
 # same as the libraries' link lines in core/CMakeLists.txt. app/cli and app/sdk use
 # every core library; one arrow each into core stands for that (the NOTE).
 USES = [
-    ("app/cli", "core/render"),
+    ("app/cli", "core/render/lua"), ("app/gui", "core/render/lua"),
+    ("core/render/lua", "core/render"), ("core/render/lua", "core/script"),
     ("app/cli", "app/common"), ("app/gui", "app/common"), ("app/common", "app/sdk"),
     ("app/gui", "app/sdk"), ("plugins/*", "app/sdk"),
     ("app/sdk", "core/render"), ("app/sdk", "core/script"),
     ("core/render", "core/plot"), ("core/render", "core/surgery"),
     ("core/geometry", "core/io"), ("core/script", "core/surgery"), ("core/script", "core/io"),
+    ("core/script", "core/plot"),
     ("core/plot", "core/io"), ("core/surgery", "core/model"), ("core/io", "core/model"),
     ("core/plot", "core/model"),
 ]

@@ -59,10 +59,9 @@ std::set<std::string> column_names(const std::string& header_of_table,
 }
 
 TEST(Glossary, NamesEveryLuaTableKey) {
-  add_program_lua_functions();
   const std::set<std::string> keys = column_names("| Concept", "Lua key");
   ASSERT_GT(keys.size(), 30u) << "the glossary's table of concepts has no Lua key column";
-  const std::vector<LuaTableKeys> tables = lua_table_keys();
+  const std::vector<LuaTableKeys> tables = program_lua_table_keys();
   ASSERT_GE(tables.size(), 10u);
   for (const LuaTableKeys& table : tables) {
     for (const std::string& key : table.keys) {

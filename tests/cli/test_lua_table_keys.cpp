@@ -1,6 +1,6 @@
 // Every Lua function that takes a table of options refuses a key it does not know,
 // naming the function, the key, the closest accepted key and all of them. The
-// functions are those of the registry (LuaTableKeys.h) as the program fills it, so a
+// functions are those the core declares and the libraries `reconsim run` opens, so a
 // function added there without a way to call it here fails the test.
 #include <gtest/gtest.h>
 
@@ -61,7 +61,6 @@ std::string typo_of(const std::string& key) {
 class LuaTableKeysTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    add_program_lua_functions();
     dir_ = test::fresh_test_dir("reconsim_table_keys");
     // A two-frame motion for rs.motion's mapping entries.
     std::ofstream(dir_ / "small.mot") << "small\nversion=1\nnRows=2\nnColumns=2\ninDegrees=yes\n"
@@ -80,6 +79,7 @@ class LuaTableKeysTest : public ::testing::Test {
     ScriptOptions options;
     options.output_dir = dir_.string();
     options.default_model = test::shipped_joint_file();
+    options.libraries = program_lua_libraries();
     ScriptRunner runner(options);
     std::ofstream((dir_ / "call.lua").string()) << code;
     const ScriptResult result = runner.run_file((dir_ / "call.lua").string());
@@ -91,7 +91,7 @@ class LuaTableKeysTest : public ::testing::Test {
 };
 
 TEST_F(LuaTableKeysTest, EveryDeclaredFunctionCanBeCalledHere) {
-  const std::vector<LuaTableKeys> all = lua_table_keys();
+  const std::vector<LuaTableKeys> all = program_lua_table_keys();
   EXPECT_GE(all.size(), kCalls.size()) << "a function of this test is no longer declared";
   for (const LuaTableKeys& table : all) {
     EXPECT_TRUE(kCalls.count(table.function))
@@ -101,7 +101,7 @@ TEST_F(LuaTableKeysTest, EveryDeclaredFunctionCanBeCalledHere) {
 }
 
 TEST_F(LuaTableKeysTest, EveryFunctionNamesAMisspeltKeyAndTheKeyMeant) {
-  for (const LuaTableKeys& table : lua_table_keys()) {
+  for (const LuaTableKeys& table : program_lua_table_keys()) {
     if (!kCalls.count(table.function)) continue;  // the test above fails
     // The function's first word is in every message: "Model:sweep", "rs.motion".
     const std::string owner = table.function.substr(0, table.function.find(' '));
@@ -124,7 +124,7 @@ TEST_F(LuaTableKeysTest, EveryFunctionNamesAMisspeltKeyAndTheKeyMeant) {
 
 TEST_F(LuaTableKeysTest, EveryRenamedKeySaysItsNewName) {
   int checked = 0;
-  for (const LuaTableKeys& table : lua_table_keys()) {
+  for (const LuaTableKeys& table : program_lua_table_keys()) {
     if (!kCalls.count(table.function)) continue;
     for (const RenamedLuaKey& renamed : renamed_lua_keys()) {
       if (std::find(table.keys.begin(), table.keys.end(), renamed.new_key) == table.keys.end()) {
@@ -147,8 +147,7 @@ TEST_F(LuaTableKeysTest, EveryRenamedKeySaysItsNewName) {
 // declares its keys, and the keys the signature shows are among them: a function
 // documented without a declaration is caught here.
 TEST(LuaTableKeys, EveryDocumentedTableOfOptionsIsDeclared) {
-  add_program_lua_functions();
-  const std::vector<LuaTableKeys> all = lua_table_keys();
+  const std::vector<LuaTableKeys> all = program_lua_table_keys();
   // Tables of data, not options (LuaTableKeys.h): m:set{NAME = value}.
   const std::set<std::string> data = {"Model:set"};
   const std::regex heading(R"(^#+ `(reconsim|Model)([.:])([A-Za-z_]+)(.*))");

@@ -6,6 +6,7 @@
 #include "gui/logic/DocumentSession.h"
 #include "gui/logic/ProcedureExport.h"
 #include "reconsim/io/ModelWriter.h"
+#include "reconsim/render/lua/LuaRenderLibrary.h"
 #include "reconsim/script/ScriptRunner.h"
 
 namespace reconsim::gui {
@@ -34,6 +35,8 @@ DocumentScriptRun run(DocumentSession& document, Source source, const QString& t
   options.document = &document.model();
   options.document_folder = document.modelFolder().toStdString();
   options.document_source = procedureSource(document);
+  // The pictures of `reconsim run` in the host too: a script written there runs here.
+  options.libraries.push_back(render::picture_lua_library());
   // print and io.write hand over text; the console is given whole lines.
   QString pending;
   options.print = [&](const std::string& text) {

@@ -1,6 +1,6 @@
-// The render layer's Lua functions (rs.render, rs.animate; docs/lua-api.md, and
-// rs.plot, rs.plot_data; docs/plots.md), registered with core/script's extension
-// point by the program that links both.
+// Reading the one table argument of `rs.NAME{...}` by key, for the module functions
+// that take their options as a table (rs.motion, rs.plot_data, and the pictures of
+// core/render/lua).
 #pragma once
 
 #include <lauxlib.h>
@@ -11,18 +11,13 @@
 #include <vector>
 
 #include "reconsim/script/LuaExtensions.h"
+#include "reconsim/script/LuaTableKeys.h"
 
 namespace reconsim {
 
-// Call once before running scripts (adds the plot functions too).
-void add_render_lua_functions();
-
-// Starts one private X server for the rest of the run when DISPLAY is unset.
-void ensure_render_display();
-
 // The argument table of `rs.NAME{...}`, read by key. Its keys are checked against
-// those the function declared (LuaTableKeys.h, add_lua_table_keys): a misspelt key is
-// an error, not a silently ignored option.
+// those the function declared (LuaTableKeys.h, or its library's LuaLibrary::table_keys): a misspelt
+// key is an error, not a silently ignored option.
 class LuaArgumentTable {
  public:
   LuaArgumentTable(lua_State* L, const char* function) : L_(L), function_(function) {

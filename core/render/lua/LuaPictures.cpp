@@ -1,33 +1,27 @@
-// rs.render{...} and rs.animate{...}: the render layer's pictures for Lua scripts,
-// added to the `reconsim` module through core/script's extension point (with the
-// plot functions of LuaPlotFunctions.cpp).
-#include "cli/LuaRenderFunctions.h"
-
+// rs.render{...} and rs.animate{...}: the render layer's pictures of a model for Lua
+// scripts (docs/lua-api.md, "Pictures").
 #include <lauxlib.h>
 #include <lua.h>
 
-#include <memory>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
-#include "cli/LuaPlotFunctions.h"
-#include "cli/ModelArguments.h"
-#include "reconsim/render/PrivateDisplay.h"
+#include "reconsim/model/Units.h"
 #include "reconsim/render/Render.h"
+#include "reconsim/render/lua/LuaPictureFunctions.h"
+#include "reconsim/script/LuaArgumentTable.h"
 #include "reconsim/script/LuaExtensions.h"
 
-namespace reconsim {
-
-void ensure_render_display() {
-  // One private X server for all the pictures of a run (each would otherwise start
-  // its own); stopped when the program exits.
-  static std::unique_ptr<render::PrivateDisplay> display;
-  if (!display && !render::PrivateDisplay::display_available()) {
-    display = std::make_unique<render::PrivateDisplay>();
-  }
-}
+namespace reconsim::render::lua {
 
 namespace {
+
+// A coordinate value as scripts give it: degrees for rotational coordinates, metres
+// for translational ones.
+double from_user(const Coordinate& c, double value) {
+  return c.kind == CoordinateKind::Rotational ? degrees_to_radians(value) : value;
+}
 
 // How rs.render and rs.animate draw (docs/glossary.md).
 const std::vector<std::string> kPictureKeys = {
@@ -39,8 +33,8 @@ std::vector<std::string> with(std::vector<std::string> keys, const std::vector<s
   return keys;
 }
 
-render::RenderOptions picture_options(lua_State* L, const LuaArgumentTable& args) {
-  render::RenderOptions o;
+RenderOptions picture_options(lua_State* L, const LuaArgumentTable& args) {
+  RenderOptions o;
   o.view = args.string("view", o.view);
   o.width = args.integer("width", o.width);
   o.height = args.integer("height", o.height);
@@ -58,24 +52,26 @@ render::RenderOptions picture_options(lua_State* L, const LuaArgumentTable& args
   return o;
 }
 
-void print_warnings(const render::RenderResult& result) {
+void print_warnings(const RenderResult& result) {
   for (const std::string& w : result.warnings) lua_writestringerror("%s\n", w.c_str());
 }
 
-int lua_render(lua_State* L) {
+}  // namespace
+
+int render(lua_State* L) {
   const LuaArgumentTable args(L, "rs.render");
   const LuaModelView view = args.model();
   if (!args.has("file")) throw std::invalid_argument("rs.render: needs file = \"out/NAME.png\"");
   const std::string file = lua_writable_path(L, args.string("file", ""));
-  const render::RenderOptions options = picture_options(L, args);
-  render::validate_options(options, view.model);
-  ensure_render_display();
-  print_warnings(render::render_image(*view.model, *view.pose, view.folder, options, file));
+  const RenderOptions options = picture_options(L, args);
+  validate_options(options, view.model);
+  ensure_display();
+  print_warnings(render_image(*view.model, *view.pose, view.folder, options, file));
   lua_pushstring(L, file.c_str());
   return 1;
 }
 
-int lua_animate(lua_State* L) {
+int animate(lua_State* L) {
   const LuaArgumentTable args(L, "rs.animate");
   const LuaModelView view = args.model();
   if (!args.has("out")) throw std::invalid_argument("rs.animate: needs out = a folder or a .ogv");
@@ -86,22 +82,22 @@ int lua_animate(lua_State* L) {
     throw std::invalid_argument("rs.animate: needs from = and to = (degrees or metres)");
   }
   const std::string out = lua_writable_path(L, args.string("out", ""));
-  render::AnimationOptions animation;
+  AnimationOptions animation;
   animation.coordinate = args.string("coordinate", "");
   const int c = view.model->find_coordinate(animation.coordinate);
   if (c < 0) throw std::invalid_argument("unknown coordinate '" + animation.coordinate + "'");
   const Coordinate& coordinate = view.model->coordinates[c];
-  animation.from = coordinate_from_user(coordinate, args.number("from", 0));
-  animation.to = coordinate_from_user(coordinate, args.number("to", 0));
+  animation.from = from_user(coordinate, args.number("from", 0));
+  animation.to = from_user(coordinate, args.number("to", 0));
   animation.frames = args.integer("frames", animation.frames);
   animation.frames_per_second = args.integer("fps", animation.frames_per_second);
   const bool movie = out.size() > 4 && out.compare(out.size() - 4, 4, ".ogv") == 0;
   animation.format = args.string("format", movie ? "ogv" : "png");
-  const render::RenderOptions options = picture_options(L, args);
-  render::validate_options(options, view.model);
-  ensure_render_display();
-  const render::RenderResult result =
-      render::render_animation(*view.model, *view.pose, view.folder, options, animation, out);
+  const RenderOptions options = picture_options(L, args);
+  validate_options(options, view.model);
+  ensure_display();
+  const RenderResult result =
+      render_animation(*view.model, *view.pose, view.folder, options, animation, out);
   print_warnings(result);
   lua_createtable(L, static_cast<int>(result.files.size()), 0);
   for (std::size_t i = 0; i < result.files.size(); ++i) {
@@ -111,16 +107,11 @@ int lua_animate(lua_State* L) {
   return 1;
 }
 
-}  // namespace
-
-void add_render_lua_functions() {
-  add_lua_table_keys({"rs.render", with({"model", "file"}, kPictureKeys)});
-  add_lua_table_keys(
+std::vector<LuaTableKeys> picture_table_keys() {
+  return {
+      {"rs.render", with({"model", "file"}, kPictureKeys)},
       {"rs.animate", with({"model", "coordinate", "from", "to", "out", "frames", "format", "fps"},
-                          kPictureKeys)});
-  add_lua_module_function("render", protect_lua_call<lua_render>);
-  add_lua_module_function("animate", protect_lua_call<lua_animate>);
-  add_plot_lua_functions();
+                          kPictureKeys)}};
 }
 
-}  // namespace reconsim
+}  // namespace reconsim::render::lua

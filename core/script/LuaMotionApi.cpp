@@ -1,36 +1,30 @@
 // rs.motion{...}: core/plot's MotionSeries for Lua scripts. Curves are SI (metres, m/s) like
 // rs.plot_data's y values; coordinates are degrees (metres for translations), as Lua shows
 // every coordinate.
-#include "cli/LuaMotionFunctions.h"
+#include "reconsim/script/LuaMotionApi.h"
 
 #include <lauxlib.h>
 #include <lua.h>
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "cli/LuaRenderFunctions.h"
-#include "cli/ModelArguments.h"
-#include "cli/MotionArguments.h"
-#include "reconsim/io/CoordinateMapping.h"
 #include "reconsim/io/AtomicFile.h"
+#include "reconsim/io/CoordinateMapping.h"
 #include "reconsim/io/MotionFile.h"
+#include "reconsim/model/Units.h"
+#include "reconsim/plot/MotionPlot.h"
 #include "reconsim/plot/MotionSeries.h"
+#include "reconsim/script/LuaArgumentTable.h"
 #include "reconsim/script/LuaExtensions.h"
-#ifdef RECONSIM_HAVE_RENDER
-#include "reconsim/render/PlotFiles.h"
-#endif
+#include "reconsim/script/LuaLibrary.h"
 
 namespace reconsim {
 
 namespace {
-
-namespace fs = std::filesystem;
 
 // mapping = {hip_flexion_r = "hip_flexion", mtp_angle_r = {"mtp_angle", scale = -1},
 // pelvis_tx = false, knee_angle_r = {coordinate = "knee_angle", offset = 5, optional = true}}:
@@ -144,7 +138,11 @@ void push_strings(lua_State* L, const std::vector<std::string>& values) {
   }
 }
 
-int lua_motion(lua_State* L) {
+}  // namespace
+
+namespace lua {
+
+int module_motion(lua_State* L) {
   const LuaArgumentTable args(L, "rs.motion");
   const LuaModelView view = args.model();
   const Model& model = *view.model;
@@ -159,17 +157,19 @@ int lua_motion(lua_State* L) {
   const std::string csv = args.has("csv") ? lua_writable_path(L, args.string("csv", "")) : "";
   const std::string sto = args.has("sto") ? lua_writable_path(L, args.string("sto", "")) : "";
   const std::string plot = args.has("plot") ? lua_writable_path(L, args.string("plot", "")) : "";
-#ifdef RECONSIM_HAVE_RENDER
-  render::PlotFileOptions plot_file;
+  LuaPlotFile plot_file;
   plot_file.path = plot;
-  plot_file.width = args.integer("width", plot_file.width);
-  plot_file.height = args.integer("height", plot_file.height);
-  if (!plot.empty()) render::validate_plot_file_options(plot_file);
-#else
+  if (args.has("width")) plot_file.width = args.integer("width", 0);
+  if (args.has("height")) plot_file.height = args.integer("height", 0);
+  const LuaPlotFileWriter* plot_writer = lua_plot_file_writer(L);
   if (!plot.empty()) {
-    throw std::invalid_argument("rs.motion: plot = needs the render layer, which this build lacks");
+    if (!plot_writer) {
+      throw std::invalid_argument(
+          "rs.motion: plot = needs the picture library (core/render/lua), which this "
+          "program did not open for its scripts");
+    }
+    plot_writer->check(plot_file);
   }
-#endif
   const bool quiet = args.boolean("quiet", false);
 
   const Motion motion = read_motion(file);
@@ -186,7 +186,8 @@ int lua_motion(lua_State* L) {
     lua_pop(L, 1);
     const std::string path =
         args.has("mapping") ? lua_readable_path(L, args.string("mapping", "")) : "";
-    mapping = choose_mapping(model, motion, path);
+    mapping =
+        path.empty() ? default_coordinate_mapping(model, motion) : read_coordinate_mapping(path);
   }
   const ResolvedMapping resolved = resolve_mapping(mapping, model, motion);
   MotionSeriesSpec spec;
@@ -210,12 +211,7 @@ int lua_motion(lua_State* L) {
   }
   if (!csv.empty()) write_file_atomically(csv, motion_series_csv(series));
   if (!sto.empty()) write_sto(motion_series_to_motion(series), sto);
-#ifdef RECONSIM_HAVE_RENDER
-  if (!plot.empty()) {
-    if (fs::path(plot).extension() != ".csv") ensure_render_display();
-    render::write_plot(motion_plot_data(series, file), plot_file);
-  }
-#endif
+  if (!plot.empty()) plot_writer->write(motion_plot_data(series, file), plot_file);
 
   // {time =, curves = {NAME = {...}}, muscles = {...}, quantity =, unit =,
   //  coordinates = {NAME = {...}}, clamped = {NAME = frames}}
@@ -239,7 +235,8 @@ int lua_motion(lua_State* L) {
     const Coordinate& c = model.coordinates[model.find_coordinate(series.coordinates[k])];
     std::vector<double> user(series.coordinate_values[k].size());
     for (std::size_t f = 0; f < user.size(); ++f) {
-      user[f] = coordinate_to_user(c, series.coordinate_values[k][f]);
+      const double si = series.coordinate_values[k][f];
+      user[f] = c.kind == CoordinateKind::Rotational ? radians_to_degrees(si) : si;
     }
     push_numbers(L, user);
     lua_setfield(L, -2, series.coordinates[k].c_str());
@@ -254,15 +251,6 @@ int lua_motion(lua_State* L) {
   return 1;
 }
 
-}  // namespace
-
-void add_motion_lua_functions() {
-  add_lua_table_keys({"rs.motion",
-                      {"model", "file", "quantity", "muscles", "mapping", "moment_coordinate",
-                       "csv", "sto", "plot", "width", "height", "quiet"}});
-  // mapping = {COLUMN = {"NAME", scale =, ...}}: the coordinate first, or named.
-  add_lua_table_keys({"rs.motion mapping entry", {"coordinate", "scale", "offset", "optional"}, 1});
-  add_lua_module_function("motion", protect_lua_call<lua_motion>);
-}
+}  // namespace lua
 
 }  // namespace reconsim
