@@ -32,7 +32,9 @@ target_link_libraries(reconsim_io PRIVATE pugixml::pugixml)
 target_precompile_headers(reconsim_io REUSE_FROM reconsim_model)
 
 # reconsim_surgery: undoable operations on a model and the procedure log (model only).
-file(GLOB RECONSIM_SURGERY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/surgery/*.cpp)
+# surgery/operations/ holds the operations, one file per family.
+file(GLOB RECONSIM_SURGERY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/surgery/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/surgery/operations/*.cpp)
 add_library(reconsim_surgery ${RECONSIM_SURGERY_SOURCES})
 target_include_directories(reconsim_surgery PUBLIC ${RECONSIM_CORE_INCLUDE_DIR})
 target_link_libraries(reconsim_surgery PUBLIC reconsim_model)

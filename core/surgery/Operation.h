@@ -1,6 +1,8 @@
-// Surgical edits of a model (issue 4, part 1): each one a value with its
-// parameters, validated against the model before anything changes, and written out
-// as one line of the Lua procedure API (core/script binds the same names).
+// Surgical edits of a model: each one a value with its parameters, validated
+// against the model before anything changes, and written out as one line of the
+// Lua procedure API (core/script binds the same names). Each family of operations
+// keeps its four stages (validate, apply, the part it changes, its Lua line) in
+// one file of core/surgery/operations/; this header and Operation.cpp dispatch.
 //
 // Units: every number an operation holds is SI (metres, newtons, radians), as the
 // model is. Only the Lua text uses degrees, where the Lua API does: pennation
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "reconsim/model/Model.h"
+#include "reconsim/surgery/LuaText.h"
 
 namespace reconsim {
 
@@ -259,16 +262,6 @@ ModelPart part_changed_by(const Model& model, const Operation& op);  // after va
 // (`m:lengthen_tendon("SOL", 0.01)`). `model` gives coordinate kinds for units.
 std::string to_lua(const Model& model, const Operation& op);
 
-// `text` as a Lua string literal (quotes, backslashes and control bytes escaped).
-std::string lua_quoted(const std::string& text);
-
-// Numbers as the procedure prints them: the shortest text that reads back
-// (as Lua's tonumber does) as exactly `value`.
-std::string lua_number(double value);
-// An angle in radians as degrees: the shortest text t with
-// degrees_to_radians(tonumber(t)) == radians, when there is one among the doubles
-// next to the exact conversion (always for an angle that came from degrees);
-// otherwise the nearest degrees at 17 significant digits.
-std::string lua_degrees(double radians);
+// (lua_quoted, lua_number, lua_degrees: LuaText.h.)
 
 }  // namespace reconsim
