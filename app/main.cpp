@@ -6,9 +6,6 @@
 #include <string>
 
 #include "cli/CommandLine.h"
-#ifdef RECONSIM_HAVE_RENDER
-#include "reconsim/render/OsteotomyBones.h"
-#endif
 #ifdef RECONSIM_HAVE_GUI
 #include "gui/GuiMain.h"
 #endif
@@ -33,10 +30,6 @@ int main(int argc, char** argv) {
   int status = 0;
   reconsim::add_all_commands(app, status);
   reconsim::add_program_lua_functions();
-#ifdef RECONSIM_HAVE_RENDER
-  // Osteotomies cut the bone surfaces too, in scripts and in the host.
-  reconsim::render::install_osteotomy_bone_cutter();
-#endif
 #ifdef RECONSIM_HAVE_GUI
   std::set<std::string> commands;
   for (const CLI::App* sub : app.get_subcommands({})) commands.insert(sub->get_name());

@@ -4,6 +4,9 @@
 #include "cli/Commands.h"
 #include "common/ResourcePaths.h"
 #include "reconsim/script/ScriptRunner.h"
+#ifdef RECONSIM_HAVE_RENDER
+#include "reconsim/render/OsteotomyBones.h"
+#endif
 
 namespace reconsim {
 
@@ -37,6 +40,9 @@ void add_run_command(CLI::App& app, int& status) {
     options.max_memory_bytes = static_cast<std::size_t>(o->max_memory_mb * 1024 * 1024);
     options.arguments = o->arguments;
     options.default_model = default_model_path();
+#ifdef RECONSIM_HAVE_RENDER
+    options.bone_cutter = render::cut_segment_bones;  // osteotomies cut the bones too
+#endif
     options.read_dirs = {(std::filesystem::path(resource_dir()) / "models").string()};
     for (const std::string& folder : o->read) {
       options.read_dirs.push_back(std::filesystem::absolute(folder).lexically_normal().string());

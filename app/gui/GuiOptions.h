@@ -4,6 +4,9 @@
 #include <QString>
 #include <QStringList>
 
+#include "reconsim/render/OsteotomyBones.h"
+#include "reconsim/surgery/BoneCutter.h"
+
 namespace reconsim::gui {
 
 enum class RecoveryPolicy { Ask, Restore, Discard };
@@ -22,6 +25,8 @@ struct GuiOptions {
   // Where the window's layout and the recent files are kept: an INI file, or
   // (empty) the application's QSettings. Tests give their own, to start fresh.
   QString settingsFile;
+  // Cuts the bones of the documents' osteotomies: the render layer's clipper.
+  SegmentBoneCutter boneCutter = render::cut_segment_bones;
 };
 
 }  // namespace reconsim::gui

@@ -64,8 +64,4 @@ std::optional<SegmentBoneCut> cut_segment_bones(const Model& model, int segment,
   return SegmentBoneCut{std::move(cut.below), std::move(cut.above)};
 }
 
-void install_osteotomy_bone_cutter() {
-  set_segment_bone_cutter(cut_segment_bones);
-}
-
 }  // namespace reconsim::render

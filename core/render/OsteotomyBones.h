@@ -1,5 +1,7 @@
 // The render layer's cutter for osteotomies (surgery/BoneCutter.h): a segment's
 // bones, read as the viewer finds them, cut by vtkClipClosedSurface (BoneCut.h).
+// cut_segment_bones is a SegmentBoneCutter: the program passes it to the sessions
+// and scripts it makes (SurgerySession, ScriptOptions::bone_cutter).
 #pragma once
 
 #include <optional>
@@ -15,9 +17,5 @@ namespace reconsim::render {
 std::optional<SegmentBoneCut> cut_segment_bones(const Model& model, int segment,
                                                 const Eigen::Vector3d& point,
                                                 const Eigen::Vector3d& normal);
-
-// Registers cut_segment_bones as the osteotomy's cutter. Programs call it once at
-// start-up (the command line, the host, tests of the whole chain).
-void install_osteotomy_bone_cutter();
 
 }  // namespace reconsim::render

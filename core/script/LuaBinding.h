@@ -16,6 +16,7 @@
 #include "reconsim/model/NameSuggestion.h"
 #include "reconsim/model/Units.h"
 #include "reconsim/script/LuaExtensions.h"
+#include "reconsim/script/ScriptSandbox.h"
 #include "reconsim/script/LuaTableKeys.h"
 #include "reconsim/surgery/ProcedureScript.h"
 #include "reconsim/surgery/SurgerySession.h"
@@ -35,8 +36,9 @@ struct ScriptModel {
   std::string folder;  // of the joint file it was loaded from: bone files are found there
   ProcedureModelSource source;  // what m:save_procedure's script loads
 
-  ScriptModel(Model m, std::string source_folder, ProcedureModelSource model_source)
-      : session(std::move(m)),
+  ScriptModel(Model m, std::string source_folder, ProcedureModelSource model_source,
+              SegmentBoneCutter bone_cutter)
+      : session(std::move(m), std::move(bone_cutter)),
         state(session.model()),
         folder(std::move(source_folder)),
         source(std::move(model_source)) {}
@@ -165,11 +167,13 @@ inline double from_user(const Coordinate& c, double value) {
   return c.kind == CoordinateKind::Rotational ? degrees_to_radians(value) : value;
 }
 
+// Its osteotomies cut bones with the run's cutter (ScriptOptions::bone_cutter).
 inline void push_model(lua_State* L, Model model, std::string folder,
                        ProcedureModelSource source = {}) {
+  SegmentBoneCutter bone_cutter = ScriptSandbox::of(L).options().bone_cutter;
   auto* handle = static_cast<ModelHandle*>(lua_newuserdatauv(L, sizeof(ModelHandle), 0));
-  new (handle) ModelHandle(
-      std::make_shared<ScriptModel>(std::move(model), std::move(folder), std::move(source)));
+  new (handle) ModelHandle(std::make_shared<ScriptModel>(
+      std::move(model), std::move(folder), std::move(source), std::move(bone_cutter)));
   luaL_setmetatable(L, kModelType);
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "reconsim/surgery/BoneCutter.h"
 #include "reconsim/surgery/Operation.h"
 #include "reconsim/surgery/ProcedureScript.h"
 
@@ -20,6 +21,9 @@ struct ScriptOptions {
   std::size_t max_memory_bytes = std::size_t{1} << 30;
   std::vector<std::string> arguments;  // the script's `arg` table (arg[1], ...)
   std::string default_model;           // what reconsim.load_default() loads
+  // Cuts the bones in the osteotomies of the script's models (the program passes
+  // render::cut_segment_bones); empty: the bones stay whole.
+  SegmentBoneCutter bone_cutter;
 
   // Where print() and io.write() go; stdout when empty. A host shows them in its
   // console without redirecting the process's stdout.

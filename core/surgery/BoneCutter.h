@@ -1,9 +1,11 @@
-// How an osteotomy cuts the bone surfaces (issue 8, part 2). Core has no mesh
-// clipping: VTK's vtkClipClosedSurface does it (core/render/BoneCut.h), and the
-// render layer registers a cutter here at start-up (render/OsteotomyBones.h), the
-// way VTK's object factories register implementations. Without one (a program
-// built without the render layer) an osteotomy moves the muscles and joints and
-// leaves the bones whole on the fixed segment.
+// How an osteotomy cuts the bone surfaces. Core has no mesh clipping: VTK's
+// vtkClipClosedSurface does it (core/render/BoneCut.h), and the render layer's
+// render::cut_segment_bones (render/OsteotomyBones.h) is such a cutter. Whoever
+// applies operations passes the cutter it wants: SurgerySession's constructor,
+// apply_operation, ScriptOptions::bone_cutter for a script's models. Without one
+// (a program built without the render layer, a sweep that needs only the muscles)
+// an osteotomy moves the muscles and joints and leaves the bones whole on the
+// fixed segment.
 #pragma once
 
 #include <Eigen/Core>
@@ -28,12 +30,8 @@ struct SegmentBoneCut {
 // from model.folder) by the plane through `point` with `normal`, in the segment's
 // frame. nullopt when the bones cannot be found (a model shown without surfaces);
 // std::invalid_argument, with a message for the user, when a bone cannot be cut
-// (an open surface).
+// (an open surface). An empty function: no cutter.
 using SegmentBoneCutter = std::function<std::optional<SegmentBoneCut>(
     const Model& model, int segment, const Eigen::Vector3d& point, const Eigen::Vector3d& normal)>;
-
-// Set once at start-up, before any osteotomy (not synchronised).
-void set_segment_bone_cutter(SegmentBoneCutter cutter);
-const SegmentBoneCutter& segment_bone_cutter();
 
 }  // namespace reconsim

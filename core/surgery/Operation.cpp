@@ -14,7 +14,8 @@
 namespace reconsim {
 
 void validate(const Model& model, const Model& original, const Operation& op) {
-  const operations::OperationContext context{original};
+  const SegmentBoneCutter no_cutter;  // validation cuts nothing
+  const operations::OperationContext context{original, no_cutter};
   std::visit([&](const auto& o) { operations::validate(model, context, o); }, op);
 }
 
@@ -22,8 +23,9 @@ ModelPart part_changed_by(const Model& model, const Operation& op) {
   return std::visit([&](const auto& o) { return operations::part_changed(model, o); }, op);
 }
 
-void apply_operation(Model& model, const Model& original, const Operation& op) {
-  const operations::OperationContext context{original};
+void apply_operation(Model& model, const Model& original, const Operation& op,
+                     const SegmentBoneCutter& bone_cutter) {
+  const operations::OperationContext context{original, bone_cutter};
   std::visit(
       [&](const auto& o) {
         operations::validate(model, context, o);

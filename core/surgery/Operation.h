@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "reconsim/model/Model.h"
+#include "reconsim/surgery/BoneCutter.h"
 #include "reconsim/surgery/LuaText.h"
 
 namespace reconsim {
@@ -241,8 +242,11 @@ using Operation =
 // applied to `model` (`original` is needed by RestoreMuscle and RestoreJoint).
 void validate(const Model& model, const Model& original, const Operation& op);
 
-// Validates, then applies. On an error the model is unchanged.
-void apply_operation(Model& model, const Model& original, const Operation& op);
+// Validates, then applies. On an error the model is unchanged. An Osteotomy cuts
+// the segment's bones with `bone_cutter` (BoneCutter.h); without one they stay
+// whole.
+void apply_operation(Model& model, const Model& original, const Operation& op,
+                     const SegmentBoneCutter& bone_cutter = {});
 
 // What an operation replaces: the whole muscle, joint, kinematic function or
 // coordinate it edits (by index), or the whole list of muscles when it removes one.

@@ -224,7 +224,8 @@ void keep_fiber_lengths(Model& result, const Model& before) {
 
 }  // namespace
 
-void apply_osteotomy(Model& model, const Osteotomy& op, const OsteotomyPlan& plan) {
+void apply_osteotomy(Model& model, const Osteotomy& op, const OsteotomyPlan& plan,
+                     const SegmentBoneCutter& bone_cutter) {
   Model result = model;  // nothing half done if anything throws
   const int fragment = static_cast<int>(result.segments.size());
   result.segments.push_back(Segment{plan.new_segment});
@@ -252,12 +253,10 @@ void apply_osteotomy(Model& model, const Osteotomy& op, const OsteotomyPlan& pla
     }
   }
   result.joints.push_back(osteotomy_joint(op, plan.new_joint, plan.segment, fragment));
-  if (op.cut_bones && !model.segments[plan.segment].bone_files.empty()) {
-    if (const SegmentBoneCutter& cutter = segment_bone_cutter()) {
-      if (const std::optional<SegmentBoneCut> cut =
-              cutter(model, plan.segment, op.point, op.normal)) {
-        share_bones(result, plan, fragment, *cut);
-      }
+  if (op.cut_bones && bone_cutter && !model.segments[plan.segment].bone_files.empty()) {
+    if (const std::optional<SegmentBoneCut> cut =
+            bone_cutter(model, plan.segment, op.point, op.normal)) {
+      share_bones(result, plan, fragment, *cut);
     }
   }
   if (op.keep_fiber_lengths) keep_fiber_lengths(result, model);

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "reconsim/model/Model.h"
+#include "reconsim/surgery/BoneCutter.h"
 #include "reconsim/surgery/Operation.h"
 
 namespace reconsim {
@@ -39,7 +40,11 @@ OsteotomyPlan plan_osteotomy(const Model& model, const Osteotomy& op);
 Joint osteotomy_joint(const Osteotomy& op, const std::string& name, int segment, int fragment);
 
 // Applies a planned osteotomy: appends the fragment and its joint, moves the
-// joints and path points of the moving side onto the fragment.
-void apply_osteotomy(Model& model, const Osteotomy& op, const OsteotomyPlan& plan);
+// joints and path points of the moving side onto the fragment, and, when the
+// operation asks for it and `bone_cutter` is given, shares the segment's bones
+// cut by the plane between the two (without a cutter the bones stay whole on the
+// fixed segment).
+void apply_osteotomy(Model& model, const Osteotomy& op, const OsteotomyPlan& plan,
+                     const SegmentBoneCutter& bone_cutter);
 
 }  // namespace reconsim

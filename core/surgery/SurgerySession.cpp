@@ -5,8 +5,8 @@
 
 namespace reconsim {
 
-SurgerySession::SurgerySession(Model original)
-    : original_(std::move(original)), current_(original_) {}
+SurgerySession::SurgerySession(Model original, SegmentBoneCutter bone_cutter)
+    : original_(std::move(original)), current_(original_), bone_cutter_(std::move(bone_cutter)) {}
 
 void SurgerySession::apply(const Operation& op) {
   validate(current_, original_, op);
@@ -23,7 +23,7 @@ void SurgerySession::apply(const Operation& op) {
       break;
     case ModelPart::Kind::Model: done.before = current_; break;
   }
-  apply_operation(current_, original_, op);
+  apply_operation(current_, original_, op, bone_cutter_);
   done_.push_back(std::move(done));
   undone_.clear();
 }

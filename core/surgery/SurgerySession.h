@@ -1,5 +1,5 @@
-// A model being operated on (issue 4): the current model, the original as loaded,
-// undo and redo to any depth, and the procedure so far as a Lua script.
+// A model being operated on: the current model, the original as loaded, undo and
+// redo to any depth, and the procedure so far as a Lua script.
 #pragma once
 
 #include <string>
@@ -7,16 +7,20 @@
 #include <vector>
 
 #include "reconsim/model/Model.h"
+#include "reconsim/surgery/BoneCutter.h"
 #include "reconsim/surgery/Operation.h"
 
 namespace reconsim {
 
 class SurgerySession {
  public:
-  explicit SurgerySession(Model original);
+  // `bone_cutter` cuts the bones of the session's osteotomies (BoneCutter.h; the
+  // program passes render::cut_segment_bones); without one they stay whole.
+  explicit SurgerySession(Model original, SegmentBoneCutter bone_cutter = {});
 
   const Model& model() const { return current_; }
   const Model& original() const { return original_; }
+  const SegmentBoneCutter& bone_cutter() const { return bone_cutter_; }
 
   // Validates and applies `op` (std::invalid_argument, model unchanged, on a bad
   // argument), records it for undo and in the procedure, and clears the redo list.
@@ -56,6 +60,7 @@ class SurgerySession {
 
   Model original_;
   Model current_;
+  SegmentBoneCutter bone_cutter_;
   std::vector<Done> done_;
   std::vector<Operation> undone_;  // the last undone at the back
 };

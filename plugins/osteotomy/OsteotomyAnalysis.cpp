@@ -28,7 +28,9 @@ MovingSide moving_side(const Model& model, const Osteotomy& op) {
 OsteotomyEffect osteotomy_effect(const Model& model, const State& current, const Osteotomy& op,
                                  const std::vector<int>& muscles, int coordinate) {
   Model cut = model;
-  apply_operation(cut, model, op);  // an Osteotomy does not look at the original
+  // An Osteotomy does not look at the original; no bone cutter: the effect is the
+  // muscles', and the tool's view cuts the bones it shows itself.
+  apply_operation(cut, model, op);
   // The osteotomy adds a segment and a joint but no coordinate: the same pose.
   State after(cut);
   after.q = current.q;

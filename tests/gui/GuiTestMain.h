@@ -13,7 +13,6 @@
 #include <memory>
 
 #include "gui/GuiMain.h"
-#include "reconsim/render/OsteotomyBones.h"
 #include "reconsim/render/PrivateDisplay.h"
 
 namespace reconsim::gui::testing {
@@ -44,7 +43,6 @@ inline void useBuildPlugins() {
 
 inline int runTests(QObject& tests, int argc, char** argv) {
   useBuildPlugins();
-  render::install_osteotomy_bone_cutter();  // as the program's main() does
   std::unique_ptr<render::PrivateDisplay> display;
   if (!render::PrivateDisplay::display_available()) {
     try {

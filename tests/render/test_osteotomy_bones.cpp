@@ -1,5 +1,5 @@
-// An osteotomy cuts the segment's bones (issue 8, part 2): with the render layer's
-// cutter installed (render/OsteotomyBones.h), a femoral cut on the shipped model
+// An osteotomy cuts the segment's bones: with the render layer's cutter given to
+// the session (render/OsteotomyBones.h), a femoral cut on the shipped model
 // splits r_femur into two closed made bones, one per fragment, that together hold
 // the femur's volume; saving writes them beside the joint file and the saved model
 // reads them back as ordinary bone files; undo removes them; `bones = false` and a
@@ -42,17 +42,13 @@ Osteotomy derotation() {
 
 class OsteotomyBones : public ::testing::Test {
  protected:
-  void SetUp() override {
-    install_osteotomy_bone_cutter();
-    model_ = load_model(test::shipped_joint_file()).model;
-  }
-  void TearDown() override { set_segment_bone_cutter({}); }
+  void SetUp() override { model_ = load_model(test::shipped_joint_file()).model; }
   Model model_;
 };
 
 TEST_F(OsteotomyBones, FemoralCutSplitsTheFemurIntoTwoClosedFragments) {
   const BoneMesh femur = read_bone_file(model_.folder + "/bones/r_femur.asc");
-  SurgerySession session(model_);
+  SurgerySession session(model_, cut_segment_bones);
   session.apply(derotation());
   const Model& cut = session.model();
   const int fixed = cut.find_segment("femur");
@@ -77,7 +73,7 @@ TEST_F(OsteotomyBones, FemoralCutSplitsTheFemurIntoTwoClosedFragments) {
     EXPECT_GE(v.y(), -0.3 - 1e-12);
   }
   // The procedure replays to the same fragments.
-  SurgerySession replay(model_);
+  SurgerySession replay(model_, cut_segment_bones);
   for (const Operation& op : session.operations()) replay.apply(op);
   ASSERT_EQ(replay.model().made_bones.size(), 2u);
   for (const auto& [name, mesh] : cut.made_bones) {
@@ -86,7 +82,7 @@ TEST_F(OsteotomyBones, FemoralCutSplitsTheFemurIntoTwoClosedFragments) {
 }
 
 TEST_F(OsteotomyBones, SavingWritesTheFragmentsAndTheSavedModelReadsThem) {
-  SurgerySession session(model_);
+  SurgerySession session(model_, cut_segment_bones);
   session.apply(derotation());
   const fs::path folder = fs::path(testing::TempDir()) / "osteotomy_bones_save";
   fs::remove_all(folder);
@@ -106,14 +102,14 @@ TEST_F(OsteotomyBones, SavingWritesTheFragmentsAndTheSavedModelReadsThem) {
   again.segment = "distal_femur";
   again.point = {0.0, -0.35, 0.0};
   again.new_segment = "lower";
-  SurgerySession second(back);
+  SurgerySession second(back, cut_segment_bones);
   second.apply(again);
   EXPECT_EQ(second.model().made_bones.size(), 2u);
   fs::remove_all(folder);
 }
 
 TEST_F(OsteotomyBones, UndoRemovesTheFragmentsAndTheSceneShowsEach) {
-  SurgerySession session(model_);
+  SurgerySession session(model_, cut_segment_bones);
   session.apply(derotation());
   const ModelScene before(model_, model_.folder, RenderOptions{});
   const ModelScene after(session.model(), model_.folder, RenderOptions{});
@@ -126,14 +122,13 @@ TEST_F(OsteotomyBones, UndoRemovesTheFragmentsAndTheSceneShowsEach) {
 TEST_F(OsteotomyBones, BonesFalseOrNoCutterLeavesTheBonesWhole) {
   Osteotomy o = derotation();
   o.cut_bones = false;
-  SurgerySession session(model_);
+  SurgerySession session(model_, cut_segment_bones);
   session.apply(o);
   EXPECT_TRUE(session.model().made_bones.empty());
   EXPECT_EQ(session.model().segments[session.model().find_segment("femur")].bone_files,
             model_.segments[model_.find_segment("femur")].bone_files);
   EXPECT_NE(session.procedure().find("bones = false"), std::string::npos);
-  set_segment_bone_cutter({});
-  SurgerySession without(model_);
+  SurgerySession without(model_);  // no cutter given
   without.apply(derotation());
   EXPECT_TRUE(without.model().made_bones.empty());
 }
@@ -143,7 +138,7 @@ TEST_F(OsteotomyBones, AnOpenBoneIsRefusedWithTheWayOutAndTheModelKept) {
   BoneMesh open = read_bone_file(model_.folder + "/bones/r_femur.asc");
   open.polygons.pop_back();
   model_.made_bones["bones/r_femur"] = std::make_shared<const BoneMesh>(open);
-  SurgerySession session(model_);
+  SurgerySession session(model_, cut_segment_bones);
   try {
     session.apply(derotation());
     FAIL() << "an open femur was cut";

@@ -34,6 +34,8 @@ DocumentScriptRun run(DocumentSession& document, Source source, const QString& t
   options.document = &document.model();
   options.document_folder = document.modelFolder().toStdString();
   options.document_source = procedureSource(document);
+  // The script's osteotomies cut bones as the document's own do.
+  options.bone_cutter = document.surgery().bone_cutter();
   // print and io.write hand over text; the console is given whole lines.
   QString pending;
   options.print = [&](const std::string& text) {

@@ -42,15 +42,17 @@ sdk::ModelChange toChange(const ModelPart& part) {
 }  // namespace
 
 std::unique_ptr<DocumentSession> DocumentSession::open(const QString& path,
-                                                       const QString& musclePath) {
+                                                       const QString& musclePath,
+                                                       SegmentBoneCutter boneCutter) {
   LoadedModel loaded = load_model(path.toStdString(), musclePath.toStdString());
-  return std::make_unique<DocumentSession>(std::move(loaded.model),
-                                           QString::fromStdString(loaded.joint_file),
-                                           QString::fromStdString(loaded.muscle_file));
+  return std::make_unique<DocumentSession>(
+      std::move(loaded.model), QString::fromStdString(loaded.joint_file),
+      QString::fromStdString(loaded.muscle_file), std::move(boneCutter));
 }
 
-DocumentSession::DocumentSession(Model model, QString jointFile, QString muscleFile)
-    : surgery_(std::move(model)),
+DocumentSession::DocumentSession(Model model, QString jointFile, QString muscleFile,
+                                 SegmentBoneCutter boneCutter)
+    : surgery_(std::move(model), std::move(boneCutter)),
       state_(surgery_.model()),
       jointFile_(QFileInfo(jointFile).absoluteFilePath()),
       muscleFile_(muscleFile.isEmpty() ? QString() : QFileInfo(muscleFile).absoluteFilePath()),

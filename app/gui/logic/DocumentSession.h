@@ -19,9 +19,13 @@ class DocumentSession : public sdk::ModelSession {
  public:
   // Reads a .jnt file or a folder holding one (and its muscle file); throws
   // reconsim::ParseError (a std::exception) on any problem in the files.
+  // `boneCutter` cuts the bones of the document's osteotomies (the host passes
+  // GuiOptions::boneCutter); without one they stay whole.
   static std::unique_ptr<DocumentSession> open(const QString& path,
-                                               const QString& musclePath = QString());
-  DocumentSession(Model model, QString jointFile, QString muscleFile);
+                                               const QString& musclePath = QString(),
+                                               SegmentBoneCutter boneCutter = {});
+  DocumentSession(Model model, QString jointFile, QString muscleFile,
+                  SegmentBoneCutter boneCutter = {});
   ~DocumentSession() override;
 
   // ModelSession

@@ -88,8 +88,10 @@ std::vector<RecoveryEntry> RecoveryStore::pending() const {
   return entries;
 }
 
-std::unique_ptr<DocumentSession> RecoveryStore::restore(const RecoveryEntry& entry) {
-  auto document = DocumentSession::open(entry.folder + QStringLiteral("/model.jnt"));
+std::unique_ptr<DocumentSession> RecoveryStore::restore(const RecoveryEntry& entry,
+                                                        const SegmentBoneCutter& boneCutter) {
+  auto document = DocumentSession::open(entry.folder + QStringLiteral("/model.jnt"), QString(),
+                                        boneCutter);
   document->setFiles(entry.jointFile, entry.muscleFile);
   document->setModified(true);
   remove(entry);

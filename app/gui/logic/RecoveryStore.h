@@ -12,6 +12,8 @@
 #include <memory>
 #include <vector>
 
+#include "reconsim/surgery/BoneCutter.h"
+
 namespace reconsim::gui {
 
 class DocumentSession;
@@ -43,8 +45,10 @@ class RecoveryStore {
   // What earlier, ended processes left behind, oldest first.
   std::vector<RecoveryEntry> pending() const;
   // The model of an entry as a modified document named by the user's files;
-  // throws when the saved files cannot be read. The entry is removed.
-  std::unique_ptr<DocumentSession> restore(const RecoveryEntry& entry);
+  // throws when the saved files cannot be read. The entry is removed. Its
+  // osteotomies cut bones with `boneCutter`, as an opened document's do.
+  std::unique_ptr<DocumentSession> restore(const RecoveryEntry& entry,
+                                          const SegmentBoneCutter& boneCutter);
   void remove(const RecoveryEntry& entry);
 
  private:

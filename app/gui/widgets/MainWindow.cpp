@@ -311,7 +311,7 @@ void MainWindow::onFirstFrame() {
 DocumentSession* MainWindow::openModel(const QString& path, const QString& musclePath) {
   std::unique_ptr<DocumentSession> document;
   try {
-    document = DocumentSession::open(path, musclePath);
+    document = DocumentSession::open(path, musclePath, options_.boneCutter);
   } catch (const std::exception& error) {
     reportError(QString::fromUtf8(error.what()));
     return nullptr;
@@ -437,7 +437,7 @@ int MainWindow::offerRecovery(RecoveryPolicy policy) {
       continue;
     }
     try {
-      std::unique_ptr<DocumentSession> document = recovery_.restore(e);
+      std::unique_ptr<DocumentSession> document = recovery_.restore(e, options_.boneCutter);
       DocumentSession* d = document.get();
       addDocumentWindow(d);
       workspace_->add(std::move(document));

@@ -10,13 +10,15 @@
 #include <string>
 
 #include "reconsim/model/Model.h"
+#include "reconsim/surgery/BoneCutter.h"
 #include "reconsim/surgery/LuaText.h"
 #include "reconsim/surgery/Operation.h"
 
 namespace reconsim::operations {
 
 struct OperationContext {
-  const Model& original;  // as loaded: what the Restore operations go back to
+  const Model& original;                 // as loaded: what the Restore operations go back to
+  const SegmentBoneCutter& bone_cutter;  // cuts an osteotomy's bones; empty: they stay whole
 };
 
 // std::invalid_argument with the message: how every stage refuses an operation.

@@ -7,8 +7,8 @@ namespace reconsim::operations {
 void validate(const Model& model, const OperationContext&, const Osteotomy& op) {
   plan_osteotomy(model, op);
 }
-void apply(Model& model, const OperationContext&, const Osteotomy& op) {
-  apply_osteotomy(model, op, plan_osteotomy(model, op));
+void apply(Model& model, const OperationContext& context, const Osteotomy& op) {
+  apply_osteotomy(model, op, plan_osteotomy(model, op), context.bone_cutter);
 }
 ModelPart part_changed(const Model&, const Osteotomy&) {
   // A new segment and joint, points and joints moved, bones cut: the whole model.

@@ -1,4 +1,5 @@
-// The osteotomy as an operation: its plan (Osteotomy.h) is its validation.
+// The osteotomy as an operation: its plan (Osteotomy.h) is its validation, and
+// its bones are cut by the cutter the context gives.
 // Each: validate (std::invalid_argument with a message for the user), apply (after
 // validate), the part it changes, its Lua line (Operation.h has the API's words).
 #pragma once
