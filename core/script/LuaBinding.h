@@ -51,31 +51,18 @@ struct ScriptModel {
     return state;
   }
   void changed() { evaluated = false; }
-  // Each edit, its undo and its redo; the pose follows a coordinate whose value
-  // the edit set (or restored), as the model does.
+  // Each edit, its undo and its redo: the pose follows by the session's one rule
+  // (SurgerySession::apply(op, state)), as a host's document does.
   void apply(const Operation& op) {
-    edit([&] { session.apply(op); });
+    session.apply(op, state);
+    changed();
   }
   void undo() {
-    edit([&] { session.undo(); });
+    session.undo(state);
+    changed();
   }
   void redo() {
-    edit([&] { session.redo(); });
-  }
-
- private:
-  template <class Edit>
-  void edit(Edit&& change) {
-    std::vector<double> defaults;
-    for (const Coordinate& c : model().coordinates) defaults.push_back(c.default_value);
-    change();
-    // An osteotomy (or its undo) changes the segments and joints: the walk the
-    // state planned no longer fits. Planning is cheap, so every edit re-plans.
-    replan_kinematics(model(), state);
-    const auto& coordinates = model().coordinates;
-    for (std::size_t i = 0; i < coordinates.size() && i < state.q.size(); ++i) {
-      if (coordinates[i].default_value != defaults[i]) state.q[i] = coordinates[i].default_value;
-    }
+    session.redo(state);
     changed();
   }
 };

@@ -3,7 +3,21 @@
 #include <stdexcept>
 #include <utility>
 
+#include "reconsim/model/Kinematics.h"
+
 namespace reconsim {
+
+namespace {
+
+// Each coordinate's recorded value: what a SetCoordinate changes.
+std::vector<double> recorded_pose(const Model& model) {
+  std::vector<double> values;
+  values.reserve(model.coordinates.size());
+  for (const Coordinate& c : model.coordinates) values.push_back(c.default_value);
+  return values;
+}
+
+}  // namespace
 
 SurgerySession::SurgerySession(Model original, SegmentBoneCutter bone_cutter)
     : original_(std::move(original)), current_(original_), bone_cutter_(std::move(bone_cutter)) {}
@@ -78,6 +92,41 @@ void SurgerySession::redo() {
     throw;
   }
   undone_ = std::move(rest);
+}
+
+void SurgerySession::follow_edit(const ModelPart& part, const std::vector<double>& recorded_before,
+                                 State& state) const {
+  if (part.kind == ModelPart::Kind::Model || part.kind == ModelPart::Kind::Kinematics) {
+    replan_kinematics(current_, state);
+  }
+  const std::vector<Coordinate>& coordinates = current_.coordinates;
+  for (std::size_t i = 0; i < coordinates.size() && i < state.q.size(); ++i) {
+    const bool set_by_edit =
+        part.kind == ModelPart::Kind::Coordinate && part.index == static_cast<int>(i);
+    const bool recorded_changed =
+        i >= recorded_before.size() || coordinates[i].default_value != recorded_before[i];
+    if (set_by_edit || recorded_changed) state.q[i] = coordinates[i].default_value;
+  }
+}
+
+void SurgerySession::apply(const Operation& op, State& state) {
+  const std::vector<double> before = recorded_pose(current_);
+  apply(op);
+  follow_edit(done_.back().part, before, state);
+}
+
+void SurgerySession::undo(State& state) {
+  if (done_.empty()) throw std::logic_error("nothing to undo");
+  const std::vector<double> before = recorded_pose(current_);
+  const ModelPart part = done_.back().part;
+  undo();
+  follow_edit(part, before, state);
+}
+
+void SurgerySession::redo(State& state) {
+  const std::vector<double> before = recorded_pose(current_);
+  redo();
+  follow_edit(done_.back().part, before, state);
 }
 
 std::vector<Operation> SurgerySession::operations() const {

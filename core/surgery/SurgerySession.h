@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "reconsim/model/Model.h"
+#include "reconsim/model/State.h"
 #include "reconsim/surgery/BoneCutter.h"
 #include "reconsim/surgery/Operation.h"
 
@@ -33,6 +34,24 @@ class SurgerySession {
   void undo();
   void redo();
 
+  // The same three, keeping `state` (a State made for this session's model) fitting
+  // the model. This is the one rule by which a State follows an edit, for a script's
+  // model and a host's document alike:
+  //  - re-planned (replan_kinematics) when the edit changed the topology: the
+  //    segments and joints an osteotomy adds or its undo removes, or a restored
+  //    joint, whose functions may depend on other coordinates (ModelPart::Kind
+  //    Model and Kinematics); otherwise the plan still fits and is kept;
+  //  - the pose kept, except each coordinate the edit set (SetCoordinate, its undo
+  //    and redo) or whose recorded value (Coordinate::default_value) it changed:
+  //    that one takes the recorded value, since a recorded pose undoes with the
+  //    edit that recorded it;
+  //  - the evaluation (lengths, forces, moment arms) is then stale: the caller runs
+  //    evaluate_pose, which sizes it for the muscles the model has now.
+  // An edit that fails (std::invalid_argument) changes neither.
+  void apply(const Operation& op, State& state);
+  void undo(State& state);
+  void redo(State& state);
+
   // The applied operations (not those undone), in order: applying them to a fresh
   // session of the original model gives exactly the current model.
   std::vector<Operation> operations() const;
@@ -57,6 +76,10 @@ class SurgerySession {
   };
 
   void restore(const Done& done);
+  // Brings `state` to the model after an edit of `part`; `recorded_before` is
+  // each coordinate's default value before it.
+  void follow_edit(const ModelPart& part, const std::vector<double>& recorded_before,
+                   State& state) const;
 
   Model original_;
   Model current_;
