@@ -48,7 +48,7 @@ include(GNUInstallDirs)
 set(RECONSIM_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/reconsim/plugins CACHE INTERNAL "")
 set(RECONSIM_INSTALL_PLUGINDIR ${CMAKE_INSTALL_LIBDIR}/reconsim/plugins CACHE INTERNAL "")
 set(RECONSIM_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR})
-set(RECONSIM_SDK_API_VERSION 1.1)
+set(RECONSIM_SDK_API_VERSION 1.2)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 # reconsim_sdk: the tool-plugin SDK. A shared library holding the moc of the SDK's
@@ -82,7 +82,7 @@ install(TARGETS reconsim_sdk LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 add_library(reconsim_host_logic STATIC
   gui/logic/ActiveSession.cpp gui/logic/DocumentSession.cpp gui/logic/OperationCommand.cpp
   common/PluginRegistry.cpp gui/logic/ProblemLog.cpp gui/logic/RecoveryStore.cpp
-  gui/logic/ScriptCommand.cpp gui/logic/Workspace.cpp)
+  gui/logic/Workspace.cpp)
 set_target_properties(reconsim_host_logic PROPERTIES AUTOMOC ON)
 target_include_directories(reconsim_host_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reconsim_host_logic PUBLIC reconsim_sdk)

@@ -37,9 +37,11 @@ if(RECONSIM_BUILD_RENDER)
   add_subdirectory(render)
 endif()
 
-# The Qt host and its tool plugins (label gui), defined in tests/gui/.
+# The Qt host and its tool plugins (label gui), defined in tests/gui/; the host's
+# logic without widgets in tests/host_logic/.
 if(RECONSIM_BUILD_GUI)
   add_subdirectory(gui)
+  add_subdirectory(host_logic)
 endif()
 
 # The command-line program, run as a user runs it.

@@ -90,4 +90,30 @@ void ActiveSession::reportProblem(const QString& toolId, const QString& message)
   ProblemLog::instance().report(toolId, message);
 }
 
+bool ActiveSession::applyAsOneStep(const std::vector<Operation>& operations, const QString& label,
+                                   QString* error) {
+  if (!document_) {
+    if (error) *error = QStringLiteral("no model is open");
+    return false;
+  }
+  return document_->applyAsOneStep(operations, label, error);
+}
+
+const Model& ActiveSession::loadedModel() const {
+  if (!document_) throw std::logic_error("no model is open");
+  return document_->loadedModel();
+}
+
+QUndoStack* ActiveSession::undoStack() {
+  return document_ ? document_->undoStack() : nullptr;
+}
+
+std::vector<Operation> ActiveSession::operations() const {
+  return document_ ? document_->operations() : std::vector<Operation>{};
+}
+
+QString ActiveSession::procedure() const {
+  return document_ ? document_->procedure() : QString();
+}
+
 }  // namespace reconsim::gui

@@ -30,6 +30,12 @@ class ActiveSession : public sdk::ModelSession {
   int selectedPathPoint() const override;
   void setSelection(int muscle, int pathPoint = -1) override;
   void reportProblem(const QString& toolId, const QString& message) override;
+  bool applyAsOneStep(const std::vector<Operation>& operations, const QString& label,
+                      QString* error = nullptr) override;
+  const Model& loadedModel() const override;
+  QUndoStack* undoStack() override;
+  std::vector<Operation> operations() const override;
+  QString procedure() const override;
 
   DocumentSession* document() const { return document_; }
 

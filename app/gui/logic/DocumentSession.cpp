@@ -2,17 +2,16 @@
 
 #include <QDir>
 #include <QFileInfo>
+#include <QStringList>
 #include <atomic>
 #include <stdexcept>
 
 #include "gui/logic/OperationCommand.h"
 #include "gui/logic/ProblemLog.h"
-#include "gui/logic/ScriptCommand.h"
 #include "reconsim/io/ModelReader.h"
 #include "reconsim/io/ModelWriter.h"
 #include "reconsim/io/OsimWriter.h"
 #include "reconsim/model/Evaluation.h"
-#include "reconsim/model/Kinematics.h"
 
 namespace reconsim::gui {
 
@@ -38,6 +37,17 @@ sdk::ModelChange toChange(const ModelPart& part) {
       return {Kind::Everything, -1};
   }
   return {};
+}
+
+// What tools hear of an undo step: the part its operations change when they all
+// change the same one (a single edit, several on one muscle), otherwise everything.
+sdk::ModelChange changeOf(const std::vector<ModelPart>& parts) {
+  for (const ModelPart& part : parts) {
+    if (part.kind != parts.front().kind || part.index != parts.front().index) {
+      return {sdk::ModelChange::Kind::Everything, -1};
+    }
+  }
+  return parts.empty() ? sdk::ModelChange{} : toChange(parts.front());
 }
 }  // namespace
 
@@ -100,7 +110,11 @@ bool DocumentSession::apply(const Operation& operation, QString* error) {
     return false;
   }
   try {
-    undoStack_.push(new OperationCommand(this, &surgery_, operation));
+    const sdk::ModelChange change = toChange(part_changed_by(surgery_.model(), operation));
+    // The undo history shows the edit as its line of Lua: the same text the
+    // exported procedure has.
+    const QString text = QString::fromStdString(to_lua(surgery_.model(), operation));
+    undoStack_.push(new OperationCommand(this, {operation}, text, change));
   } catch (const std::exception& e) {
     // Validation passed, so this is unexpected; the session left the model as it was.
     if (error) *error = QString::fromUtf8(e.what());
@@ -109,35 +123,70 @@ bool DocumentSession::apply(const Operation& operation, QString* error) {
   return true;
 }
 
+bool DocumentSession::applyAsOneStep(const std::vector<Operation>& operations,
+                                     const QString& label, QString* error) {
+  std::vector<ModelPart> parts;
+  if (!tryOperations(operations, &parts, error)) return false;
+  if (operations.empty()) return true;
+  undoStack_.push(new OperationCommand(this, operations, label.isEmpty() ? luaLines(operations) : label,
+                                       changeOf(parts)));
+  return true;
+}
+
 bool DocumentSession::applyScript(const std::vector<Operation>& operations, const QString& text,
                                   QString* error) {
+  if (!tryOperations(operations, nullptr, error)) return false;
   if (operations.empty()) return true;
+  undoStack_.push(new OperationCommand(this, operations, text,
+                                       sdk::ModelChange{sdk::ModelChange::Kind::Everything, -1}));
+  return true;
+}
+
+bool DocumentSession::tryOperations(const std::vector<Operation>& operations,
+                                    std::vector<ModelPart>* parts, QString* error) const {
   try {
     SurgerySession trial = surgery_;
-    for (const Operation& op : operations) trial.apply(op);
+    for (const Operation& op : operations) {
+      if (parts) parts->push_back(part_changed_by(trial.model(), op));
+      trial.apply(op);
+    }
   } catch (const std::exception& e) {
     if (error) *error = QString::fromUtf8(e.what());
     return false;
   }
-  undoStack_.push(new ScriptCommand(this, &surgery_, operations, text));
   return true;
 }
 
-DocumentSession::Defaults DocumentSession::coordinateDefaults() const {
-  Defaults defaults;
-  for (const Coordinate& c : model().coordinates) defaults.push_back(c.default_value);
-  return defaults;
+QString DocumentSession::luaLines(const std::vector<Operation>& operations) const {
+  // Each line on the model as it is when the line runs (units follow coordinates).
+  SurgerySession trial = surgery_;
+  QStringList lines;
+  for (const Operation& op : operations) {
+    lines += QString::fromStdString(to_lua(trial.model(), op));
+    trial.apply(op);
+  }
+  return lines.join(QStringLiteral("; "));
 }
 
-void DocumentSession::modelEditedByScript(const Defaults& before) {
-  const Model& m = model();
-  std::vector<double> q = state_.q;
-  state_ = State(m);  // the muscle list may have changed
-  for (std::size_t i = 0; i < q.size() && i < state_.q.size(); ++i) {
-    const double now = m.coordinates[i].default_value;
-    state_.q[i] = i < before.size() && before[i] != now ? now : q[i];
+void DocumentSession::redoOperations(const std::vector<Operation>& operations, bool firstTime,
+                                     const sdk::ModelChange& change) {
+  for (const Operation& op : operations) {
+    if (firstTime) {
+      surgery_.apply(op, state_);
+    } else {
+      surgery_.redo(state_);
+    }
   }
-  replan_kinematics(m, state_);
+  edited(change);
+}
+
+void DocumentSession::undoOperations(std::size_t count, const sdk::ModelChange& change) {
+  for (std::size_t i = 0; i < count; ++i) surgery_.undo(state_);
+  edited(change);
+}
+
+void DocumentSession::edited(const sdk::ModelChange& change) {
+  const Model& m = model();
   if (selectedMuscle_ >= static_cast<int>(m.muscles.size())) {
     selectedMuscle_ = -1;
     selectedPoint_ = -1;
@@ -147,37 +196,6 @@ void DocumentSession::modelEditedByScript(const Defaults& before) {
     selectedPoint_ = -1;
   }
   reevaluate();
-  const sdk::ModelChange change{sdk::ModelChange::Kind::Everything, -1};
-  guarded(QStringLiteral("modelChanged"), [&] { emit modelChanged(change); });
-  guarded(QStringLiteral("poseChanged"), [this] { emit poseChanged(); });
-  emit modifiedChanged(isModified());
-}
-
-void DocumentSession::modelEdited(const ModelPart& part) {
-  const Model& m = model();
-  if (part.kind == ModelPart::Kind::MuscleList) {
-    // The muscle count changed: a new State, the pose kept.
-    std::vector<double> q = state_.q;
-    state_ = State(m);
-    state_.q = q;
-    if (selectedMuscle_ >= static_cast<int>(m.muscles.size())) {
-      selectedMuscle_ = -1;
-      selectedPoint_ = -1;
-    }
-  } else if (part.kind == ModelPart::Kind::Model || part.kind == ModelPart::Kind::Kinematics) {
-    // The segments or joints changed (an osteotomy, its undo; a restored joint's
-    // functions may depend on other coordinates): plan the joint walk again.
-    replan_kinematics(m, state_);
-  } else if (part.kind == ModelPart::Kind::Coordinate && part.index >= 0) {
-    // A SetCoordinate is a recorded pose: undoing it returns the pose as well.
-    state_.q[part.index] = m.coordinates[part.index].default_value;
-  }
-  if (selectedMuscle_ >= 0 &&
-      selectedPoint_ >= static_cast<int>(m.muscles[selectedMuscle_].points.size())) {
-    selectedPoint_ = -1;
-  }
-  reevaluate();
-  const sdk::ModelChange change = toChange(part);
   guarded(QStringLiteral("modelChanged"), [&] { emit modelChanged(change); });
   guarded(QStringLiteral("poseChanged"), [this] { emit poseChanged(); });
   emit modifiedChanged(isModified());

@@ -40,15 +40,20 @@ class DocumentSession : public sdk::ModelSession {
   int selectedPathPoint() const override { return selectedPoint_; }
   void setSelection(int muscle, int pathPoint = -1) override;
   void reportProblem(const QString& toolId, const QString& message) override;
+  bool applyAsOneStep(const std::vector<Operation>& operations, const QString& label,
+                      QString* error = nullptr) override;
+  const Model& loadedModel() const override { return surgery_.original(); }
+  QUndoStack* undoStack() override { return &undoStack_; }
+  std::vector<Operation> operations() const override { return surgery_.operations(); }
+  // The procedure so far as a Lua script (SurgerySession::procedure).
+  QString procedure() const override;
 
   // A script's operations on this document (its run of rs.document()), as one
-  // undo step named `text`. They are first tried in order on a copy: when one does
-  // not apply, returns false with `error` set and the document unchanged. No
-  // operations: nothing is pushed.
+  // undo step named `text`, as applyAsOneStep does; tools then hear of a change of
+  // everything, since a script may have changed any part.
   bool applyScript(const std::vector<Operation>& operations, const QString& text,
                    QString* error = nullptr);
 
-  QUndoStack* undoStack() { return &undoStack_; }
   const SurgerySession& surgery() const { return surgery_; }
   QString jointFile() const { return jointFile_; }
   QString muscleFile() const { return muscleFile_; }
@@ -70,26 +75,31 @@ class DocumentSession : public sdk::ModelSession {
   // for the user; on success the document is clean and named by the new files.
   void save();
   void saveAs(const QString& jointFile);
-  // The procedure so far as a Lua script (SurgerySession::procedure).
-  QString procedure() const;
 
   // For a restored document: its files are where the user had them, while the
   // model came from the recovery folder.
   void setFiles(const QString& jointFile, const QString& muscleFile);
 
-  // Called by the undo commands after the model changed (apply, undo, redo).
-  void modelEdited(const ModelPart& part);
-  // The same after a script's operations (ScriptCommand): any part may have
-  // changed, so tools hear of a change of everything; the pose follows each
-  // coordinate whose default value (a recorded pose) changed from `before`.
-  using Defaults = std::vector<double>;
-  Defaults coordinateDefaults() const;
-  void modelEditedByScript(const Defaults& before);
-
  signals:
   void modifiedChanged(bool modified);
 
  private:
+  friend class OperationCommand;
+  // The undo step's work (OperationCommand): the operations applied the first time
+  // or redone, or undone, on the surgery session, the pose following by its one
+  // rule (SurgerySession::apply(op, state)); then the selection is kept valid, the
+  // pose evaluated and `change` announced.
+  void redoOperations(const std::vector<Operation>& operations, bool firstTime,
+                      const sdk::ModelChange& change);
+  void undoOperations(std::size_t count, const sdk::ModelChange& change);
+  void edited(const sdk::ModelChange& change);
+  // Whether `operations` apply in order (tried on a copy of the session); the
+  // parts they change in `parts` when given, a message in `error` when not.
+  bool tryOperations(const std::vector<Operation>& operations, std::vector<ModelPart>* parts,
+                     QString* error) const;
+  // The operations' Lua lines, joined: the label of a step given none.
+  QString luaLines(const std::vector<Operation>& operations) const;
+
   void reevaluate();
   // A save over the files the edits start from: they hold the start no more.
   void forgetOriginIfOverwritten(const QString& jointFile, const QString& muscleFile);

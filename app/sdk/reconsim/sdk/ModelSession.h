@@ -21,6 +21,8 @@
 #include "reconsim/sdk/SdkExport.h"
 #include "reconsim/surgery/Operation.h"
 
+class QUndoStack;
+
 namespace reconsim::sdk {
 
 class RECONSIM_SDK_EXPORT ModelSession : public QObject {
@@ -58,6 +60,31 @@ class RECONSIM_SDK_EXPORT ModelSession : public QObject {
   // A tool reports a problem it cannot show itself (the host's status bar and
   // Help > Plugins list it).
   virtual void reportProblem(const QString& toolId, const QString& message) = 0;
+
+  // Since API 1.2 (declared after the 1.1 calls, so that a 1.1 plugin's calls
+  // keep their places).
+
+  // Several edits as one undo step named `label`, the text Edit > Undo shows (say
+  // what the surgeon did: "Lengthen SOL tendon by 1 cm"; empty: the operations'
+  // Lua lines). They are first tried in order on a copy of the model: when one
+  // does not apply, returns false, sets `error` (when given) and changes nothing.
+  // Otherwise each is in the procedure log, in order, and one undo takes them all
+  // back (one redo applies them again); tools hear one modelChanged: the part they
+  // all change, or Everything. No operations: nothing happens, true.
+  virtual bool applyAsOneStep(const std::vector<reconsim::Operation>& operations,
+                              const QString& label, QString* error = nullptr) = 0;
+  // The model as it was opened, before any edit: what the Restore operations go
+  // back to, and what the procedure starts from. Only with hasModel().
+  virtual const reconsim::Model& loadedModel() const = 0;
+  // The model's undo stack, to show (a QUndoView), undo, redo and read its step
+  // texts; nullptr without a model. Edits go through apply() and applyAsOneStep(),
+  // never as commands a tool pushes itself: those would bypass the procedure log.
+  virtual QUndoStack* undoStack() = 0;
+  // The procedure so far: the applied operations (not those undone) in order,
+  // which replayed on loadedModel() give model(); and the same as Lua lines on `m`
+  // (what File > Export procedure writes the edits as). Empty without a model.
+  virtual std::vector<reconsim::Operation> operations() const = 0;
+  virtual QString procedure() const = 0;
 
  signals:
   void modelChanged(const reconsim::sdk::ModelChange& change);

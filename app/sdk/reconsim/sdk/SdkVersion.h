@@ -7,8 +7,8 @@
 namespace reconsim::sdk {
 
 inline constexpr int kApiMajor = 1;
-inline constexpr int kApiMinor = 1;
-inline constexpr const char* kApiVersion = "1.1";
+inline constexpr int kApiMinor = 2;
+inline constexpr const char* kApiVersion = "1.2";
 
 }  // namespace reconsim::sdk
 
