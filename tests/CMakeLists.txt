@@ -45,10 +45,12 @@ if(RECONSIM_BUILD_RENDER)
   add_subdirectory(render)
 endif()
 
-# The Qt host and its tool plugins (label gui), defined in tests/gui/; the tools'
-# logic classes, without widgets, in tests/plugins/.
+# The Qt host and its tool plugins (label gui), defined in tests/gui/; the host's
+# logic without widgets in tests/host_logic/; the tools' logic classes, without
+# widgets, in tests/plugins/.
 if(RECONSIM_BUILD_GUI)
   add_subdirectory(gui)
+  add_subdirectory(host_logic)
   add_subdirectory(plugins)
 endif()
 

@@ -16,6 +16,7 @@
 #include "reconsim/model/NameSuggestion.h"
 #include "reconsim/model/Units.h"
 #include "reconsim/script/LuaExtensions.h"
+#include "reconsim/script/ScriptSandbox.h"
 #include "reconsim/script/LuaTableKeys.h"
 #include "reconsim/surgery/ProcedureScript.h"
 #include "reconsim/surgery/SurgerySession.h"
@@ -35,8 +36,9 @@ struct ScriptModel {
   std::string folder;  // of the joint file it was loaded from: bone files are found there
   ProcedureModelSource source;  // what m:save_procedure's script loads
 
-  ScriptModel(Model m, std::string source_folder, ProcedureModelSource model_source)
-      : session(std::move(m)),
+  ScriptModel(Model m, std::string source_folder, ProcedureModelSource model_source,
+              SegmentBoneCutter bone_cutter)
+      : session(std::move(m), std::move(bone_cutter)),
         state(session.model()),
         folder(std::move(source_folder)),
         source(std::move(model_source)) {}
@@ -49,31 +51,18 @@ struct ScriptModel {
     return state;
   }
   void changed() { evaluated = false; }
-  // Each edit, its undo and its redo; the pose follows a coordinate whose value
-  // the edit set (or restored), as the model does.
+  // Each edit, its undo and its redo: the pose follows by the session's one rule
+  // (SurgerySession::apply(op, state)), as a host's document does.
   void apply(const Operation& op) {
-    edit([&] { session.apply(op); });
+    session.apply(op, state);
+    changed();
   }
   void undo() {
-    edit([&] { session.undo(); });
+    session.undo(state);
+    changed();
   }
   void redo() {
-    edit([&] { session.redo(); });
-  }
-
- private:
-  template <class Edit>
-  void edit(Edit&& change) {
-    std::vector<double> defaults;
-    for (const Coordinate& c : model().coordinates) defaults.push_back(c.default_value);
-    change();
-    // An osteotomy (or its undo) changes the segments and joints: the walk the
-    // state planned no longer fits. Planning is cheap, so every edit re-plans.
-    replan_kinematics(model(), state);
-    const auto& coordinates = model().coordinates;
-    for (std::size_t i = 0; i < coordinates.size() && i < state.q.size(); ++i) {
-      if (coordinates[i].default_value != defaults[i]) state.q[i] = coordinates[i].default_value;
-    }
+    session.redo(state);
     changed();
   }
 };
@@ -165,11 +154,13 @@ inline double from_user(const Coordinate& c, double value) {
   return c.kind == CoordinateKind::Rotational ? degrees_to_radians(value) : value;
 }
 
+// Its osteotomies cut bones with the run's cutter (ScriptOptions::bone_cutter).
 inline void push_model(lua_State* L, Model model, std::string folder,
                        ProcedureModelSource source = {}) {
+  SegmentBoneCutter bone_cutter = ScriptSandbox::of(L).options().bone_cutter;
   auto* handle = static_cast<ModelHandle*>(lua_newuserdatauv(L, sizeof(ModelHandle), 0));
-  new (handle) ModelHandle(
-      std::make_shared<ScriptModel>(std::move(model), std::move(folder), std::move(source)));
+  new (handle) ModelHandle(std::make_shared<ScriptModel>(
+      std::move(model), std::move(folder), std::move(source), std::move(bone_cutter)));
   luaL_setmetatable(L, kModelType);
 }
 

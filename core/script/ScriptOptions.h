@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "reconsim/script/LuaLibrary.h"
+#include "reconsim/surgery/BoneCutter.h"
 #include "reconsim/surgery/Operation.h"
 #include "reconsim/surgery/ProcedureScript.h"
 
@@ -21,6 +22,9 @@ struct ScriptOptions {
   std::size_t max_memory_bytes = std::size_t{1} << 30;
   std::vector<std::string> arguments;  // the script's `arg` table (arg[1], ...)
   std::string default_model;           // what reconsim.load_default() loads
+  // Cuts the bones in the osteotomies of the script's models (the program passes
+  // render::cut_segment_bones); empty: the bones stay whole.
+  SegmentBoneCutter bone_cutter;
 
   // Libraries of functions that layers above core/script add to the module (LuaLibrary.h),
   // e.g. the pictures of core/render/lua: a script sees only those its runner was given.

@@ -37,6 +37,8 @@ DocumentScriptRun run(DocumentSession& document, Source source, const QString& t
   options.document_source = procedureSource(document);
   // The pictures of `reconsim run` in the host too: a script written there runs here.
   options.libraries.push_back(render::picture_lua_library());
+  // The script's osteotomies cut bones as the document's own do.
+  options.bone_cutter = document.surgery().bone_cutter();
   // print and io.write hand over text; the console is given whole lines.
   QString pending;
   options.print = [&](const std::string& text) {
