@@ -47,35 +47,58 @@ include(GNUInstallDirs)
 # looks in <its folder>/../lib/reconsim/plugins, which is both.
 set(RECONSIM_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/reconsim/plugins CACHE INTERNAL "")
 set(RECONSIM_INSTALL_PLUGINDIR ${CMAKE_INSTALL_LIBDIR}/reconsim/plugins CACHE INTERNAL "")
-set(RECONSIM_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR})
-set(RECONSIM_SDK_API_VERSION 1.1)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+# The tool-plugin API's version, set here only: it makes reconsim/sdk/SdkVersion.h
+# (what the host checks a plugin's "api_version" against), the SDK library's version
+# and soname, and the CMake package's version. (Cached so that tests/sdk sees it.)
+set(RECONSIM_SDK_API_VERSION 1.1 CACHE INTERNAL "the tool-plugin API's MAJOR.MINOR")
+string(REPLACE "." ";" _api_parts ${RECONSIM_SDK_API_VERSION})
+list(GET _api_parts 0 _api_major)
+list(GET _api_parts 1 _api_minor)
+set(RECONSIM_SDK_API_MAJOR ${_api_major} CACHE INTERNAL "")
+set(RECONSIM_SDK_API_MINOR ${_api_minor} CACHE INTERNAL "")
+set(RECONSIM_SDK_GENERATED_INCLUDE_DIR ${CMAKE_CURRENT_BINARY_DIR}/sdk-include)
+configure_file(sdk/SdkVersion.h.in ${RECONSIM_SDK_GENERATED_INCLUDE_DIR}/reconsim/sdk/SdkVersion.h
+               @ONLY)
 
 # reconsim_sdk: the tool-plugin SDK. A shared library holding the moc of the SDK's
 # QObjects and, whole, the core static libraries, so that the host and every
 # plugin use one copy of the model code. Versioned with the tool API.
+#
+# The core libraries are PRIVATE: their code is inside the library, so a consumer
+# links the SDK alone and gets from it the headers (all of core in the build tree,
+# the installed subset in an installation) and what those headers need: Qt, Eigen,
+# and VTK's data model for render/BoneGeometry.h.
 set(RECONSIM_CORE_LIBRARIES reconsim_model reconsim_io reconsim_surgery reconsim_script
     reconsim_plot reconsim_render)
 add_library(reconsim_sdk SHARED sdk/ModelSession.cpp
   sdk/reconsim/sdk/ModelSession.h sdk/reconsim/sdk/ModelChange.h sdk/reconsim/sdk/ToolPlugin.h
-  sdk/reconsim/sdk/SdkVersion.h sdk/reconsim/sdk/SdkExport.h)
+  ${RECONSIM_SDK_GENERATED_INCLUDE_DIR}/reconsim/sdk/SdkVersion.h sdk/reconsim/sdk/SdkExport.h)
 add_library(ReconSim::sdk ALIAS reconsim_sdk)
 set_target_properties(reconsim_sdk PROPERTIES
   AUTOMOC ON
+  EXPORT_NAME sdk
   VERSION ${RECONSIM_SDK_API_VERSION}.0
-  SOVERSION 1
+  SOVERSION ${RECONSIM_SDK_API_MAJOR}
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
-target_include_directories(reconsim_sdk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sdk)
-target_link_libraries(reconsim_sdk PUBLIC Qt5::Core Qt5::Gui Qt5::Widgets ${RECONSIM_CORE_LIBRARIES})
+target_include_directories(reconsim_sdk PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sdk>
+  $<BUILD_INTERFACE:${RECONSIM_SDK_GENERATED_INCLUDE_DIR}>
+  $<BUILD_INTERFACE:${RECONSIM_CORE_INCLUDE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(reconsim_sdk PUBLIC cxx_std_17)
+target_link_libraries(reconsim_sdk
+  PUBLIC Qt5::Core Qt5::Gui Qt5::Widgets Eigen3::Eigen VTK::CommonCore VTK::CommonDataModel
+  PRIVATE ${RECONSIM_CORE_LIBRARIES})
 # Every object of the core archives goes in, not only those the SDK calls: the
-# plugins call the rest. (The archives also follow on consumers' link lines, but
-# the shared library comes first and already defines everything.)
+# plugins call the rest.
 set(_whole "")
 foreach(lib ${RECONSIM_CORE_LIBRARIES})
   list(APPEND _whole $<TARGET_FILE:${lib}>)
 endforeach()
 target_link_options(reconsim_sdk PRIVATE -Wl,--whole-archive ${_whole} -Wl,--no-whole-archive)
-install(TARGETS reconsim_sdk LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS reconsim_sdk EXPORT ReconSimTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 # The host's logic (documents, undo, plugins, recovery): no windows, so the tests
 # and `reconsim plugins` use it without a display.
@@ -106,21 +129,19 @@ target_compile_definitions(reconsim_cli PUBLIC RECONSIM_HAVE_GUI)
 target_link_libraries(reconsim PRIVATE reconsim_sdk reconsim_gui reconsim_cli)
 set_target_properties(reconsim PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
-# The installed SDK: headers, the library, and the CMake package.
-install(DIRECTORY sdk/reconsim DESTINATION ${RECONSIM_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
-foreach(part model io surgery plot render script)
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/${part} DESTINATION ${RECONSIM_INSTALL_INCLUDEDIR}/reconsim
-          FILES_MATCHING PATTERN "*.h")
-endforeach()
+# The installed SDK: the headers a plugin needs (cmake/ReconSimSdkHeaders.cmake
+# works them out at install time), the library, and the CMake package with the
+# exported target ReconSim::sdk.
+install(CODE "include(\"${PROJECT_SOURCE_DIR}/cmake/ReconSimSdkHeaders.cmake\")
+reconsim_install_sdk_headers(\"${PROJECT_SOURCE_DIR}\" \"${RECONSIM_SDK_GENERATED_INCLUDE_DIR}\"
+  \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_INCLUDEDIR}\")")
 include(CMakePackageConfigHelpers)
-set(RECONSIM_SDK_FILE_NAME libreconsim_sdk.so.${RECONSIM_SDK_API_VERSION}.0)
-set(RECONSIM_SDK_SONAME libreconsim_sdk.so.1)
-set(RECONSIM_INSTALL_LIBDIR ${CMAKE_INSTALL_LIBDIR})
 set(_cmakedir ${CMAKE_INSTALL_LIBDIR}/cmake/ReconSim)
+install(EXPORT ReconSimTargets NAMESPACE ReconSim:: DESTINATION ${_cmakedir})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/ReconSimConfig.cmake.in
   ${CMAKE_BINARY_DIR}/cmake/ReconSimConfig.cmake
   INSTALL_DESTINATION ${_cmakedir}
-  PATH_VARS RECONSIM_INSTALL_INCLUDEDIR RECONSIM_INSTALL_LIBDIR RECONSIM_INSTALL_PLUGINDIR)
+  PATH_VARS RECONSIM_INSTALL_PLUGINDIR)
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/cmake/ReconSimConfigVersion.cmake
   VERSION ${RECONSIM_SDK_API_VERSION} COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/cmake/ReconSimConfig.cmake
