@@ -40,6 +40,7 @@ endif()
 # The Qt host and its tool plugins (label gui), defined in tests/gui/.
 if(RECONSIM_BUILD_GUI)
   add_subdirectory(gui)
+  add_subdirectory(sdk)
 endif()
 
 # The command-line program, run as a user runs it.

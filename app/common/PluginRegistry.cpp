@@ -6,6 +6,7 @@
 #include <QJsonArray>
 #include <QLibrary>
 #include <QPluginLoader>
+#include <QRegularExpression>
 #include <exception>
 
 #include "reconsim/sdk/SdkVersion.h"
@@ -24,10 +25,6 @@ QString executableFolder() {
   // asks before (or without) creating an application object.
   const QFileInfo exe(QStringLiteral("/proc/self/exe"));
   return QFileInfo(exe.symLinkTarget()).absolutePath();
-}
-
-int majorOf(const QString& version, bool* ok) {
-  return version.section(QLatin1Char('.'), 0, 0).toInt(ok);
 }
 
 }  // namespace
@@ -60,6 +57,33 @@ QStringList pluginSearchPath(const QStringList& extra) {
     if (!folders.contains(canonical)) folders += canonical;
   }
   return folders;
+}
+
+QString apiVersionRefusal(const QString& apiVersion) {
+  const QString host = QLatin1String(sdk::kApiVersion);
+  static const QRegularExpression majorMinor(QStringLiteral("^(\\d+)\\.(\\d+)$"));
+  const QRegularExpressionMatch match = majorMinor.match(apiVersion);
+  if (!match.hasMatch()) {
+    return QStringLiteral(
+               "the metadata has no valid \"api_version\" (\"MAJOR.MINOR\"; this host has API %1)")
+        .arg(host);
+  }
+  const int major = match.captured(1).toInt();
+  const int minor = match.captured(2).toInt();
+  if (major != sdk::kApiMajor) {
+    return QStringLiteral(
+               "built for tool API %1, this host has API %2: another major version "
+               "(rebuild the plugin against this SDK)")
+        .arg(apiVersion, host);
+  }
+  if (minor > sdk::kApiMinor) {
+    return QStringLiteral(
+               "built for tool API %1, newer than this host's API %2: it may use what "
+               "this host does not have (update ReconSim, or use a build of the "
+               "plugin for API %2)")
+        .arg(apiVersion, host);
+  }
+  return QString();
 }
 
 PluginRegistry::~PluginRegistry() {
@@ -100,41 +124,10 @@ void PluginRegistry::examine(const QString& file) {
     delete loader;
     return refuse(QStringLiteral("cannot read the plugin metadata: ") + why);
   }
-  const QString iid = meta.value(QStringLiteral("IID")).toString();
-  const QJsonObject data = meta.value(QStringLiteral("MetaData")).toObject();
-  record.id = data.value(QStringLiteral("id")).toString();
-  if (!data.value(QStringLiteral("name")).toString().isEmpty()) {
-    record.name = data.value(QStringLiteral("name")).toString();
-  }
-  record.version = data.value(QStringLiteral("version")).toString();
-  record.apiVersion = data.value(QStringLiteral("api_version")).toString();
-  record.description = data.value(QStringLiteral("description")).toString();
-
-  bool ok = false;
-  const int major = majorOf(record.apiVersion, &ok);
-  if (!ok || record.apiVersion.isEmpty()) {
+  const QString refusal = refusalForMetadata(meta, record);
+  if (!refusal.isEmpty()) {
     delete loader;
-    return refuse(QStringLiteral("the metadata has no valid \"api_version\" (this host has API %1)")
-                      .arg(QLatin1String(sdk::kApiVersion)));
-  }
-  if (major != sdk::kApiMajor) {
-    delete loader;
-    return refuse(QStringLiteral("built for tool API %1, this host has API %2")
-                      .arg(record.apiVersion, QLatin1String(sdk::kApiVersion)));
-  }
-  if (iid != QLatin1String(RECONSIM_TOOL_PLUGIN_IID)) {
-    delete loader;
-    return refuse(
-        QStringLiteral("interface %1 is not %2").arg(iid, QLatin1String(RECONSIM_TOOL_PLUGIN_IID)));
-  }
-  if (record.id.isEmpty()) {
-    delete loader;
-    return refuse(QStringLiteral("the metadata has no \"id\""));
-  }
-  if (const PluginRecord* other = find(record.id)) {
-    delete loader;
-    return refuse(QStringLiteral("a plugin with id \"%1\" is already loaded from %2")
-                      .arg(record.id, other->file));
+    return refuse(refusal);
   }
   QObject* instance = nullptr;
   try {
@@ -165,6 +158,34 @@ void PluginRegistry::examine(const QString& file) {
   record.instance = instance;
   loaders_.push_back(loader);
   records_.push_back(record);
+}
+
+QString PluginRegistry::refusalForMetadata(const QJsonObject& metaData,
+                                           PluginRecord& record) const {
+  const QString iid = metaData.value(QStringLiteral("IID")).toString();
+  const QJsonObject data = metaData.value(QStringLiteral("MetaData")).toObject();
+  record.id = data.value(QStringLiteral("id")).toString();
+  if (!data.value(QStringLiteral("name")).toString().isEmpty()) {
+    record.name = data.value(QStringLiteral("name")).toString();
+  }
+  record.version = data.value(QStringLiteral("version")).toString();
+  record.apiVersion = data.value(QStringLiteral("api_version")).toString();
+  record.description = data.value(QStringLiteral("description")).toString();
+
+  // The version first: a plugin of another major version has another IID too,
+  // and its version says more to the user than the IID does.
+  const QString versionRefusal = apiVersionRefusal(record.apiVersion);
+  if (!versionRefusal.isEmpty()) return versionRefusal;
+  if (iid != QLatin1String(RECONSIM_TOOL_PLUGIN_IID)) {
+    return QStringLiteral("interface %1 is not %2")
+        .arg(iid, QLatin1String(RECONSIM_TOOL_PLUGIN_IID));
+  }
+  if (record.id.isEmpty()) return QStringLiteral("the metadata has no \"id\"");
+  if (const PluginRecord* other = find(record.id)) {
+    return QStringLiteral("a plugin with id \"%1\" is already loaded from %2")
+        .arg(record.id, other->file);
+  }
+  return QString();
 }
 
 const PluginRecord* PluginRegistry::find(const QString& id) const {

@@ -3,9 +3,9 @@
 //
 // Every file in the search folders that looks like a library is examined: its
 // metadata is read (QPluginLoader::metaData, which does not run the library's
-// code) and checked for our IID and API major version before the library is
-// loaded. A plugin that fails any step is recorded with the reason and skipped;
-// nothing a plugin does at this stage stops the host.
+// code) and checked for our IID and API version before the library is loaded. A plugin that fails
+// any step is recorded with the reason and skipped; nothing a plugin does at this stage stops the
+// host.
 #pragma once
 
 #include <QJsonObject>
@@ -42,6 +42,13 @@ struct PluginRecord {
 // missing folders are dropped.
 QStringList pluginSearchPath(const QStringList& extra);
 
+// Why a plugin built for tool API `apiVersion` ("MAJOR.MINOR", from its metadata)
+// cannot run on this host (sdk::kApiVersion); empty when it can. It can when the
+// major numbers agree and its minor number is not above the host's: a minor
+// version only adds, so an older plugin finds everything it uses, while a newer
+// one may call what this host does not have.
+QString apiVersionRefusal(const QString& apiVersion);
+
 class PluginRegistry {
  public:
   PluginRegistry() = default;
@@ -54,6 +61,13 @@ class PluginRegistry {
   void discover(const QStringList& folders);
   // Examines one file (also used for files given directly).
   void examine(const QString& file);
+
+  // The checks made on a plugin's metadata (the object QPluginLoader::metaData()
+  // gives: "IID" and "MetaData") before any of its code is loaded: the API
+  // version, the IID, and an id that is set and not taken by a loaded plugin.
+  // Copies the metadata's fields into `record`; returns why the plugin is refused,
+  // or an empty string when it may be loaded.
+  QString refusalForMetadata(const QJsonObject& metaData, PluginRecord& record) const;
 
   const std::vector<PluginRecord>& plugins() const { return records_; }
   const PluginRecord* find(const QString& id) const;

@@ -4,7 +4,8 @@
 //   { "id": "viewer", "name": "Model viewer", "version": "1.0.0",
 //     "api_version": "1.0", "description": "..." }
 // The host reads that metadata before it loads the library and refuses a plugin
-// whose api_version has another major number than kApiMajor.
+// whose api_version has another major number than kApiMajor, or a minor number
+// above kApiMinor (SdkVersion.h says why).
 #pragma once
 
 #include <QtPlugin>
