@@ -52,6 +52,7 @@ if(RECONSIM_BUILD_GUI)
   add_subdirectory(gui)
   add_subdirectory(host_logic)
   add_subdirectory(plugins)
+  add_subdirectory(sdk)
 endif()
 
 # The command-line program, run as a user runs it.
