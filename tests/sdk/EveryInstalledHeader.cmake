@@ -8,6 +8,7 @@
 #
 #   cmake -DBUILD_DIR=build -DWORK=dir -DGENERATOR=... -DAPI_VERSION=1.1 [-DLAUNCHER=ccache]
 #         -P EveryInstalledHeader.cmake
+cmake_policy(VERSION 3.25)  # IN_LIST and the rest, as the project has them
 file(REMOVE_RECURSE ${WORK})
 set(prefix ${WORK}/prefix)
 set(project ${WORK}/every_header)
