@@ -66,10 +66,13 @@ configure_file(sdk/SdkVersion.h.in ${RECONSIM_SDK_GENERATED_INCLUDE_DIR}/reconsi
 # QObjects and, whole, the core static libraries, so that the host and every
 # plugin use one copy of the model code. Versioned with the tool API.
 #
-# The core libraries are PRIVATE: their code is inside the library, so a consumer
-# links the SDK alone and gets from it the headers (all of core in the build tree,
-# the installed subset in an installation) and what those headers need: Qt, Eigen,
-# and VTK's data model for render/BoneGeometry.h.
+# An installed consumer links the SDK alone (the core's code is inside it) and gets
+# from it the installed headers and what they need: Qt, Eigen, and VTK's data model
+# for render/BoneGeometry.h. In the build tree the core archives also follow the SDK
+# on each consumer's link line ($<BUILD_INTERFACE>, so the export leaves them out),
+# which keeps the SDK ahead of any archive that the host's own libraries bring:
+# the linker then takes the core from the SDK and pulls no second copy of it (with
+# its own globals) into the program.
 set(RECONSIM_CORE_LIBRARIES reconsim_model reconsim_io reconsim_surgery reconsim_script
     reconsim_plot reconsim_render)
 add_library(reconsim_sdk SHARED sdk/ModelSession.cpp
@@ -89,8 +92,10 @@ target_include_directories(reconsim_sdk PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(reconsim_sdk PUBLIC cxx_std_17)
 target_link_libraries(reconsim_sdk
-  PUBLIC Qt5::Core Qt5::Gui Qt5::Widgets Eigen3::Eigen VTK::CommonCore VTK::CommonDataModel
-  PRIVATE ${RECONSIM_CORE_LIBRARIES})
+  PUBLIC Qt5::Core Qt5::Gui Qt5::Widgets Eigen3::Eigen VTK::CommonCore VTK::CommonDataModel)
+foreach(lib ${RECONSIM_CORE_LIBRARIES})
+  target_link_libraries(reconsim_sdk PUBLIC $<BUILD_INTERFACE:${lib}>)
+endforeach()
 # Every object of the core archives goes in, not only those the SDK calls: the
 # plugins call the rest.
 set(_whole "")
