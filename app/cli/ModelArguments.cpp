@@ -9,16 +9,6 @@
 
 namespace reconsim {
 
-double coordinate_from_user(const Coordinate& c, double value) {
-  return c.kind == CoordinateKind::Rotational ? degrees_to_radians(value) : value;
-}
-double coordinate_to_user(const Coordinate& c, double si) {
-  return c.kind == CoordinateKind::Rotational ? radians_to_degrees(si) : si;
-}
-const char* coordinate_unit(const Coordinate& c) {
-  return c.kind == CoordinateKind::Rotational ? "deg" : "m";
-}
-
 namespace {
 std::vector<std::string> split(const std::string& text, char separator) {
   std::vector<std::string> parts;

@@ -6,14 +6,10 @@
 
 #include "reconsim/model/Model.h"
 #include "reconsim/model/State.h"
+// Coordinate values as users type them (degrees or metres) convert there.
+#include "reconsim/model/Units.h"
 
 namespace reconsim {
-
-// A coordinate value as users type it: degrees for rotational coordinates,
-// metres for translational ones.
-double coordinate_from_user(const Coordinate& c, double value);
-double coordinate_to_user(const Coordinate& c, double si);
-const char* coordinate_unit(const Coordinate& c);  // "deg" or "m"
 
 // "knee_angle=-30,ankle_angle=10" onto `state` (degrees for rotational coordinates).
 // Throws std::invalid_argument naming the bad part (unknown coordinate, not a number,

@@ -12,16 +12,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-bool is_rotational(const Coordinate& c) {
-  return c.kind == CoordinateKind::Rotational;
-}
-double to_user(const Coordinate& c, double si) {
-  return coordinate_to_user(c, si);
-}
-const char* unit(const Coordinate& c) {
-  return coordinate_unit(c);
-}
-
 Json dof_json(const Model& model, int dof, const Dof& value) {
   Json terms = Json::array();
   for (const DofTerm& term : value.terms) {
@@ -69,13 +59,14 @@ Json model_to_json(const LoadedModel& loaded) {
   }
   json["coordinates"] = Json::array();
   for (const Coordinate& c : model.coordinates) {
-    json["coordinates"].push_back({{"name", c.name},
-                                   {"kind", is_rotational(c) ? "rotational" : "translational"},
-                                   {"unit", unit(c)},
-                                   {"range", {to_user(c, c.range_min), to_user(c, c.range_max)}},
-                                   {"default_value", to_user(c, c.default_value)},
-                                   {"clamped", c.clamped},
-                                   {"locked", c.locked}});
+    json["coordinates"].push_back(
+        {{"name", c.name},
+         {"kind", c.kind == CoordinateKind::Rotational ? "rotational" : "translational"},
+         {"unit", coordinate_unit(c)},
+         {"range", {coordinate_to_user(c, c.range_min), coordinate_to_user(c, c.range_max)}},
+         {"default_value", coordinate_to_user(c, c.default_value)},
+         {"clamped", c.clamped},
+         {"locked", c.locked}});
   }
   json["joints"] = Json::array();
   for (const Joint& j : model.joints) {
@@ -110,7 +101,8 @@ Json model_to_json(const LoadedModel& loaded) {
       for (const CoordinateRange& r : p.ranges) {
         const Coordinate& c = model.coordinates[r.coordinate];
         point["ranges"].push_back(
-            {{"coordinate", c.name}, {"range", {to_user(c, r.min), to_user(c, r.max)}}});
+            {{"coordinate", c.name},
+             {"range", {coordinate_to_user(c, r.min), coordinate_to_user(c, r.max)}}});
       }
       points.push_back(point);
     }
@@ -144,8 +136,9 @@ void print_model_summary(const LoadedModel& loaded, std::ostream& out) {
   }
   out << "\nCoordinates (" << model.coordinates.size() << "):\n";
   for (const Coordinate& c : model.coordinates) {
-    out << "  " << std::left << std::setw(16) << c.name << " [" << to_user(c, c.range_min) << ", "
-        << to_user(c, c.range_max) << "] " << unit(c) << ", default " << to_user(c, c.default_value)
+    out << "  " << std::left << std::setw(16) << c.name << " ["
+        << coordinate_to_user(c, c.range_min) << ", " << coordinate_to_user(c, c.range_max) << "] "
+        << coordinate_unit(c) << ", default " << coordinate_to_user(c, c.default_value)
         << (c.clamped ? ", clamped" : "") << "\n";
   }
   out << "\nJoints (" << model.joints.size() << "):\n";

@@ -31,10 +31,7 @@ const GroupMovement kMovements[] = {
 };
 
 std::string user_value(const Coordinate& c, double si) {
-  if (c.kind == CoordinateKind::Rotational) {
-    return format_scaled(si, radians_to_degrees(1.0)) + " deg";
-  }
-  return format_number(si) + " m";
+  return format_scaled(si, coordinate_units_per_si(c)) + " " + coordinate_unit(c);
 }
 
 // "flexion: knee_bend" for the groups of `model` acting on `coordinate` with `sign`.

@@ -56,13 +56,13 @@ int load(lua_State* L) {
 void set_coordinate(ScriptModel& m, const std::string& name, double value) {
   const int c = coordinate_index(m.model(), name);
   const Coordinate& coordinate = m.model().coordinates[c];
-  const double si = from_user(coordinate, value);
+  const double si = coordinate_from_user(coordinate, value);
   if (coordinate.clamped &&
       (si < coordinate.range_min - 1e-12 || si > coordinate.range_max + 1e-12)) {
     std::ostringstream message;
     message << name << " = " << value << " is outside its range ["
-            << to_user(coordinate, coordinate.range_min) << ", "
-            << to_user(coordinate, coordinate.range_max) << "]";
+            << coordinate_as_typed(coordinate, coordinate.range_min) << ", "
+            << coordinate_as_typed(coordinate, coordinate.range_max) << "]";
     throw std::runtime_error(message.str());
   }
   m.state.q[c] = si;
@@ -91,7 +91,7 @@ int model_set(lua_State* L) {
 int model_get(lua_State* L) {
   ScriptModel& m = *check_model(L, 1);
   const int c = coordinate_index(m.model(), luaL_checkstring(L, 2));
-  lua_pushnumber(L, to_user(m.model().coordinates[c], m.state.q[c]));
+  lua_pushnumber(L, coordinate_as_typed(m.model().coordinates[c], m.state.q[c]));
   return 1;
 }
 
@@ -201,9 +201,9 @@ int model_sweep(lua_State* L) {
   const Coordinate& swept = m.model().coordinates[c];
   SweepRequest request;
   request.coordinate = c;
-  request.from = from_user(swept, number_field(L, 2, "from"));
-  request.to = from_user(swept, number_field(L, 2, "to"));
-  request.step = from_user(swept, number_field(L, 2, "step"));
+  request.from = coordinate_from_user(swept, number_field(L, 2, "from"));
+  request.to = coordinate_from_user(swept, number_field(L, 2, "to"));
+  request.step = coordinate_from_user(swept, number_field(L, 2, "step"));
   require_increasing_range(m.model(), c, request.from, request.to, "Model:sweep");
   std::string quantity = "moment";
   if (lua_getfield(L, 2, "quantity") == LUA_TSTRING) quantity = lua_tostring(L, -1);

@@ -155,14 +155,12 @@ inline int muscle_by_name(const Model& model, const std::string& name) {
   return m;
 }
 
-// Degrees as the script wrote them: the shortest decimal that converts to the same
-// radians, so that m:get() after m:set(-30) gives -30, not -29.999999999999996.
-inline double to_user(const Coordinate& c, double si) {
+// coordinate_to_user (Units.h) as the script wrote it: the shortest decimal that
+// converts to the same radians, so that m:get() after m:set(-30) gives -30, not
+// -29.999999999999996.
+inline double coordinate_as_typed(const Coordinate& c, double si) {
   if (c.kind != CoordinateKind::Rotational) return si;
-  return std::stod(format_scaled(si, radians_to_degrees(1.0)));
-}
-inline double from_user(const Coordinate& c, double value) {
-  return c.kind == CoordinateKind::Rotational ? degrees_to_radians(value) : value;
+  return std::stod(format_scaled(si, coordinate_units_per_si(c)));
 }
 
 inline void push_model(lua_State* L, Model model, std::string folder,

@@ -113,9 +113,9 @@ int model_set_point_range(lua_State* L) {
   ScriptModel& m = *check_model(L, 1);
   const std::string coordinate = luaL_checkstring(L, 4);
   const Coordinate& c = m.model().coordinates[coordinate_index(m.model(), coordinate)];
-  return apply_and_return(
-      L, SetPointRange{luaL_checkstring(L, 2), index_argument(L, 3), coordinate,
-                       from_user(c, luaL_checknumber(L, 5)), from_user(c, luaL_checknumber(L, 6))});
+  return apply_and_return(L, SetPointRange{luaL_checkstring(L, 2), index_argument(L, 3), coordinate,
+                                           coordinate_from_user(c, luaL_checknumber(L, 5)),
+                                           coordinate_from_user(c, luaL_checknumber(L, 6))});
 }
 int model_clear_point_range(lua_State* L) {
   return apply_and_return(
@@ -192,7 +192,7 @@ int model_set_coordinate(lua_State* L) {
   const std::string name = luaL_checkstring(L, 2);
   const double value = luaL_checknumber(L, 3);
   const Coordinate& c = m.model().coordinates[coordinate_index(m.model(), name)];
-  double si = from_user(c, value);
+  double si = coordinate_from_user(c, value);
   // A range limit typed in degrees may convert a rounding away from the stored
   // limit; as m:set does, that still counts as the limit.
   if (c.clamped && std::abs(si - c.range_min) <= 1e-12) si = std::max(si, c.range_min);

@@ -21,7 +21,6 @@ namespace reconsim::joint_editor {
 
 namespace {
 const char* const kAxisComponents[3] = {"x", "y", "z"};
-constexpr double kMillimetresPerMetre = 1000.0;
 
 QString shown(double value) {
   return QString::number(value, 'g', 10);

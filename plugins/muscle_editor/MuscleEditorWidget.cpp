@@ -24,7 +24,6 @@
 namespace reconsim::muscle_editor {
 
 namespace {
-constexpr double kMillimetresPerMetre = 1000.0;
 const char* const kAxisNames[3] = {"x", "y", "z"};
 
 // The parameters the editor shows, in the order of parameterEdits_.

@@ -29,7 +29,6 @@
 namespace reconsim::osteotomy {
 
 namespace {
-constexpr double kMillimetresPerMetre = 1000.0;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Below this (m, rad) a dragged motion is the box's rounding, not the user's.
 constexpr double kDragRounding = 1e-12;

@@ -208,7 +208,7 @@ std::optional<double> PlotMakerWidget::poseValueOfPlottedCoordinate() const {
   const double q = session_->state().q[c];
   // Outside the plotted range the cursor would only stretch the x axis.
   if (q < plot_.spec().from || q > plot_.spec().to) return std::nullopt;
-  return model.coordinates[c].kind == CoordinateKind::Rotational ? radians_to_degrees(q) : q;
+  return coordinate_to_user(model.coordinates[c], q);
 }
 
 void PlotMakerWidget::refresh() {

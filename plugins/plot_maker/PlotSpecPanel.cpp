@@ -247,7 +247,7 @@ void PlotSpecPanel::onCoordinateChosen() {
 
 void PlotSpecPanel::showRange(const Coordinate& coordinate) {
   const bool rotational = coordinate.kind == CoordinateKind::Rotational;
-  const double scale = rotational ? kDegreesPerRadian : 1.0;
+  const double scale = coordinate_units_per_si(coordinate);
   for (QDoubleSpinBox* box : {fromBox_, toBox_}) {
     QSignalBlocker block(box);
     box->setSuffix(rotational ? tr(" deg") : tr(" m"));

@@ -44,7 +44,7 @@ void CoordinatePanel::rebuild() {
     const Coordinate& coordinate = model.coordinates[c];
     Row row;
     const bool rotational = coordinate.kind == CoordinateKind::Rotational;
-    row.scale = rotational ? kDegreesPerRadian : 1000.0;
+    row.scale = rotational ? kDegreesPerRadian : kMillimetresPerMetre;
     double lo = coordinate.range_min * row.scale, hi = coordinate.range_max * row.scale;
     if (!(hi > lo)) {
       lo = rotational ? -180.0 : -100.0;
