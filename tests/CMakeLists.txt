@@ -18,11 +18,11 @@ function(reconsim_add_test_suite name)
                        PROPERTIES LABELS "core")
 endfunction()
 
-reconsim_add_test_suite(model reconsim_model)
+# core/model; reconsim_io reads the shipped model that most of its tests evaluate.
+reconsim_add_test_suite(model reconsim_io)
 # The .osim tests read the files' XML themselves, for a reference of their own.
 find_package(pugixml REQUIRED)
 reconsim_add_test_suite(io reconsim_io pugixml::pugixml)
-reconsim_add_test_suite(engine reconsim_io)
 reconsim_add_test_suite(script reconsim_script)
 reconsim_add_test_suite(surgery reconsim_surgery reconsim_io)
 # The dependency rule of docs/architecture.md, read off every source file's includes.

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "common/ShippedModel.h"
 #include "common/TestPaths.h"
-#include "engine/ShippedModel.h"
 #include "reconsim/io/CoordinateMapping.h"
 #include "reconsim/io/MotionFile.h"
 #include "reconsim/io/NumberFormat.h"

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/ShippedModel.h"
+#include "common/ShippedModel.h"
 #include "reconsim/model/Evaluation.h"
 #include "reconsim/model/MusclePath.h"
 #include "reconsim/model/Sweep.h"

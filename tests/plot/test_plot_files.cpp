@@ -19,7 +19,7 @@
 #include <sstream>
 #include <string>
 
-#include "engine/ShippedModel.h"
+#include "common/ShippedModel.h"
 #include "reconsim/model/Units.h"
 #include "reconsim/plot/PlotData.h"
 #include "reconsim/render/PlotChart.h"

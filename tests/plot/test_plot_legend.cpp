@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/ShippedModel.h"
+#include "common/ShippedModel.h"
 #include "reconsim/model/Units.h"
 #include "reconsim/plot/PlotData.h"
 #include "reconsim/plot/PlotLegend.h"

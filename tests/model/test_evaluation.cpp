@@ -11,7 +11,7 @@
 #include <thread>
 #include <vector>
 
-#include "engine/ShippedModel.h"
+#include "common/ShippedModel.h"
 #include "reconsim/model/Kinematics.h"
 #include "reconsim/model/ModelCompare.h"
 #include "reconsim/model/MusclePath.h"

@@ -5,7 +5,7 @@
 // dorsiflexion.
 #include <gtest/gtest.h>
 
-#include "engine/ShippedModel.h"
+#include "common/ShippedModel.h"
 #include "reconsim/model/Sweep.h"
 
 namespace reconsim {

@@ -11,7 +11,7 @@
 #include <random>
 #include <vector>
 
-#include "engine/ShippedModel.h"
+#include "common/ShippedModel.h"
 #include "reconsim/model/MusclePath.h"
 #include "reconsim/model/Sweep.h"
 #include "reconsim/model/Units.h"

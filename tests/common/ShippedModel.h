@@ -1,4 +1,4 @@
-// The shipped 1990 lower-limb model, loaded once for the engine tests.
+// The shipped 1990 lower-limb model, loaded once for the tests that evaluate it.
 #pragma once
 
 #include <string>

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/ShippedModel.h"
+#include "common/ShippedModel.h"
 #include "reconsim/model/Kinematics.h"
 #include "reconsim/model/MusclePath.h"
 #include "reconsim/model/MuscleTendon.h"
