@@ -4,8 +4,6 @@
 
 #include "cli/Commands.h"
 #include "cli/ModelArguments.h"
-#include "common/ResourcePaths.h"
-#include "reconsim/io/ModelReader.h"
 #include "reconsim/model/Evaluation.h"
 #include "reconsim/model/Units.h"
 
@@ -90,24 +88,14 @@ void add_eval_command(CLI::App& app, int& status) {
       app.add_subcommand("eval",
                          "Every muscle's length, force, moment arms and moments at a pose "
                          "(full activation unless the model says otherwise)");
-  auto model_path = std::make_shared<std::string>();
-  auto muscle_file = std::make_shared<std::string>();
-  auto pose = std::make_shared<std::string>();
+  auto model = std::make_shared<ModelOptions>();
   auto json = std::make_shared<bool>(false);
-  command->add_option("MODEL", *model_path, "a .jnt file or a model folder (default: shipped)");
-  command->add_option("--muscle-file", *muscle_file,
-                      "the muscle file, if not beside the joint file");
-  command->add_option("--pose", *pose,
-                      "coordinate values, e.g. knee_angle=-30,ankle_angle=10 (degrees for "
-                      "rotational coordinates, metres for translational; others at defaults)");
+  add_model_options(command, *model);
   command->add_flag("--json", *json, "print JSON instead of text");
   command->callback([=, &status] {
     try {
-      const LoadedModel loaded =
-          load_model(model_path->empty() ? default_model_path() : *model_path, *muscle_file);
-      for (const std::string& warning : loaded.warnings) std::cerr << warning << "\n";
-      State state(loaded.model);
-      apply_pose(loaded.model, *pose, state);
+      const LoadedModel loaded = load_model(*model);
+      State state = posed_state(loaded.model, *model);
       evaluate_pose(loaded.model, state);
       if (*json) {
         std::cout << evaluation_json(loaded.model, state).dump(2) << "\n";

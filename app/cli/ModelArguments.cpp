@@ -1,8 +1,10 @@
 #include "cli/ModelArguments.h"
 
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
+#include "common/ResourcePaths.h"
 #include "reconsim/io/TokenStream.h"
 #include "reconsim/model/NameSuggestion.h"
 #include "reconsim/model/Units.h"
@@ -19,6 +21,31 @@ std::vector<std::string> split(const std::string& text, char separator) {
   return parts;
 }
 }  // namespace
+
+void add_model_options(CLI::App* command, ModelOptions& options, const ModelOptionsHelp& help) {
+  command->add_option("MODEL", options.model_path, help.model);
+  command->add_option("--muscle-file", options.muscle_file,
+                      "the muscle file, if not beside the joint file");
+  if (help.pose.empty()) return;
+  // One text for the units, as apply_pose reads every --pose alike.
+  command->add_option("--pose", options.pose,
+                      help.pose +
+                          " (degrees for rotational coordinates, metres for translational; "
+                          "others at defaults)");
+}
+
+LoadedModel load_model(const ModelOptions& options) {
+  LoadedModel loaded = load_model(
+      options.model_path.empty() ? default_model_path() : options.model_path, options.muscle_file);
+  for (const std::string& warning : loaded.warnings) std::cerr << warning << "\n";
+  return loaded;
+}
+
+State posed_state(const Model& model, const ModelOptions& options) {
+  State state(model);
+  apply_pose(model, options.pose, state);
+  return state;
+}
 
 int require_coordinate(const Model& model, const std::string& name) {
   const int index = model.find_coordinate(name);

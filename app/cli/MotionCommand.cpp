@@ -10,8 +10,6 @@
 #include "cli/ModelArguments.h"
 #include "cli/MotionArguments.h"
 #include "cli/RenamedOptions.h"
-#include "common/ResourcePaths.h"
-#include "reconsim/io/ModelReader.h"
 #include "reconsim/io/AtomicFile.h"
 #ifdef RECONSIM_HAVE_RENDER
 #include "reconsim/render/PlotFiles.h"
@@ -41,20 +39,19 @@ void add_motion_command(CLI::App& app, int& status) {
       "motion",
       "A quantity of the muscles along a recorded motion (.mot/.sto): CSV, .sto and a plot");
   struct Options {
-    std::string model_path, motion_path, muscle_file, quantity = "muscle_tendon_length",
-                                                      muscles = "all";
-    std::string mapping, pose, moment_coordinate, csv, sto, size;
+    ModelOptions model;
+    std::string motion_path, quantity = "muscle_tendon_length", muscles = "all";
+    std::string mapping, moment_coordinate, csv, sto, size;
     int width = 800, height = 600;
     std::vector<std::string> plots;
     bool print_mapping = false;
   };
   auto o = std::make_shared<Options>();
-  command->add_option("MODEL", o->model_path,
-                      "a .jnt file or a model folder (with only a motion given: the shipped "
-                      "model)");
+  ModelOptionsHelp help;
+  help.model = "a .jnt file or a model folder (with only a motion given: the shipped model)";
+  help.pose = "the coordinates the motion does not drive, e.g. subtalar_angle=5";
+  add_model_options(command, o->model, help);
   command->add_option("MOTION", o->motion_path, "the motion, an OpenSim .mot or .sto file");
-  command->add_option("--muscle-file", o->muscle_file,
-                      "the muscle file, if not beside the joint file");
   command->add_option(
       "--quantity", o->quantity,
       "one of: " + joined(motion_quantity_names()) + " (default muscle_tendon_length)");
@@ -67,8 +64,6 @@ void add_motion_command(CLI::App& app, int& status) {
                       "gait mapping when the model has none of the motion's names)");
   command->add_flag("--print-mapping", o->print_mapping,
                     "print the built-in OpenSim gait -> 1990 lower limb mapping, to edit");
-  command->add_option("--pose", o->pose,
-                      "the coordinates the motion does not drive, e.g. subtalar_angle=5");
   command->add_option("--csv", o->csv, "write the curves as CSV (time, then one column each)");
   command->add_option("--sto", o->sto, "write the curves as an OpenSim storage (.sto)");
   command->add_option("--plot", o->plots, "draw the curves over time: .png, .svg or .pdf")
@@ -84,9 +79,9 @@ void add_motion_command(CLI::App& app, int& status) {
         return;
       }
       // `reconsim motion walk.mot`: the shipped model.
-      if (o->motion_path.empty() && is_motion_file(o->model_path)) {
-        o->motion_path = o->model_path;
-        o->model_path.clear();
+      if (o->motion_path.empty() && is_motion_file(o->model.model_path)) {
+        o->motion_path = o->model.model_path;
+        o->model.model_path.clear();
       }
       if (o->motion_path.empty()) throw std::invalid_argument("motion: name the motion file");
       const std::optional<MotionQuantity> quantity = parse_motion_quantity(o->quantity);
@@ -112,9 +107,7 @@ void add_motion_command(CLI::App& app, int& status) {
       }
 #endif
 
-      const LoadedModel loaded =
-          load_model(o->model_path.empty() ? default_model_path() : o->model_path, o->muscle_file);
-      for (const std::string& warning : loaded.warnings) std::cerr << warning << "\n";
+      const LoadedModel loaded = load_model(o->model);
       const Model& model = loaded.model;
       const Motion motion = read_motion(o->motion_path);
       const CoordinateMapping mapping = choose_mapping(model, motion, o->mapping);
@@ -122,8 +115,7 @@ void add_motion_command(CLI::App& app, int& status) {
       for (const std::string& w : mapping_warnings(resolved, o->motion_path)) {
         std::cerr << w << "\n";
       }
-      State pose(model);
-      apply_pose(model, o->pose, pose);
+      const State pose = posed_state(model, o->model);
       const bool about_a_coordinate =
           quantity->kind == MotionQuantity::Kind::Engine &&
           (quantity->engine == Quantity::MomentArm || quantity->engine == Quantity::Moment ||

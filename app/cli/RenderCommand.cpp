@@ -9,9 +9,7 @@
 #include "cli/ModelArguments.h"
 #include "cli/MotionArguments.h"
 #include "cli/RenamedOptions.h"
-#include "common/ResourcePaths.h"
 #include "reconsim/io/CoordinateMapping.h"
-#include "reconsim/io/ModelReader.h"
 #include "reconsim/io/MotionFile.h"
 #include "reconsim/render/PoseSequence.h"
 #include "reconsim/render/Render.h"
@@ -24,9 +22,7 @@ namespace fs = std::filesystem;
 
 // The options both commands share: the model, the pose and how to draw it.
 struct PictureArguments {
-  std::string model_path;
-  std::string muscle_file;
-  std::string pose;
+  ModelOptions model;
   std::string view = "fitted";
   int width = 800;
   int height = 600;
@@ -50,12 +46,7 @@ std::string joined(const std::vector<std::string>& names) {
 }
 
 void add_picture_options(CLI::App* command, PictureArguments& a) {
-  command->add_option("MODEL", a.model_path, "a .jnt file or a model folder (default: shipped)");
-  command->add_option("--muscle-file", a.muscle_file,
-                      "the muscle file, if not beside the joint file");
-  command->add_option("--pose", a.pose,
-                      "coordinate values, e.g. knee_angle=-30,ankle_angle=10 (degrees for "
-                      "rotational coordinates, metres for translational; others at defaults)");
+  add_model_options(command, a.model);
   command->add_option("--view", a.view, "camera: " + joined(render::view_names()));
   // The flags are the Lua keys of rs.render with dashes (docs/glossary.md).
   command->add_option("--width", a.width, "image width in pixels (default 800)");
@@ -114,11 +105,8 @@ struct PosedModel {
 
 PosedModel load_posed(const PictureArguments& a) {
   PosedModel posed;
-  posed.loaded =
-      load_model(a.model_path.empty() ? default_model_path() : a.model_path, a.muscle_file);
-  for (const std::string& warning : posed.loaded.warnings) std::cerr << warning << "\n";
-  posed.state = State(posed.loaded.model);
-  apply_pose(posed.loaded.model, a.pose, posed.state);
+  posed.loaded = load_model(a.model);
+  posed.state = posed_state(posed.loaded.model, a.model);
   posed.folder = fs::path(posed.loaded.joint_file).parent_path().string();
   return posed;
 }

@@ -4,9 +4,7 @@
 #include "cli/Commands.h"
 #include "cli/ModelArguments.h"
 #include "cli/RenamedOptions.h"
-#include "common/ResourcePaths.h"
 #include "reconsim/io/Csv.h"
-#include "reconsim/io/ModelReader.h"
 #include "reconsim/io/NumberFormat.h"
 #include "reconsim/model/Sweep.h"
 #include "reconsim/plot/PlotData.h"
@@ -29,15 +27,16 @@ void add_sweep_command(CLI::App& app, int& status) {
   auto* command = app.add_subcommand(
       "sweep", "A quantity of muscles or a group over one coordinate's range, the others held");
   struct Options {
-    std::string model_path, muscle_file, coordinate, quantity = "moment", muscles, group, pose;
+    ModelOptions model;
+    std::string coordinate, quantity = "moment", muscles, group;
     std::string moment_coordinate;
     double from = 0, to = 0, step = 1;
     bool sum = false, csv = false;
   };
   auto o = std::make_shared<Options>();
-  command->add_option("MODEL", o->model_path, "a .jnt file or a model folder (default: shipped)");
-  command->add_option("--muscle-file", o->muscle_file,
-                      "the muscle file, if not beside the joint file");
+  ModelOptionsHelp help;
+  help.pose = "the other coordinates, e.g. knee_angle=-90";
+  add_model_options(command, o->model, help);
   auto* coordinate = command->add_option("--coordinate", o->coordinate, "the coordinate to sweep");
   auto* renamed_coordinate = add_renamed_option(command, "--coord", "--coordinate", o->coordinate);
   command->add_option("--from", o->from, "start (degrees, or metres for a translation)")
@@ -51,7 +50,6 @@ void add_sweep_command(CLI::App& app, int& status) {
   command->add_option("--moment-coordinate", o->moment_coordinate,
                       "the coordinate of moment arms and moments (default: --coordinate)");
   add_renamed_option(command, "--moment-coord", "--moment-coordinate", o->moment_coordinate);
-  command->add_option("--pose", o->pose, "the other coordinates, e.g. knee_angle=-90");
   command->add_flag("--sum", o->sum,
                     "one summed curve; for a group's moment, only the members whose moment has "
                     "the group's direction (e.g. extension for hip_ext)");
@@ -59,9 +57,7 @@ void add_sweep_command(CLI::App& app, int& status) {
   command->callback([o, coordinate, renamed_coordinate, &status] {
     try {
       reject_both(coordinate, renamed_coordinate);
-      const LoadedModel loaded =
-          load_model(o->model_path.empty() ? default_model_path() : o->model_path, o->muscle_file);
-      for (const std::string& warning : loaded.warnings) std::cerr << warning << "\n";
+      const LoadedModel loaded = load_model(o->model);
       const Model& model = loaded.model;
       if (o->coordinate.empty()) throw std::invalid_argument("sweep: needs --coordinate NAME");
       SweepRequest request;
@@ -93,8 +89,7 @@ void add_sweep_command(CLI::App& app, int& status) {
         throw std::invalid_argument("name the muscles with --muscles or --group");
       }
       request.sum = o->sum;
-      State pose(model);
-      apply_pose(model, o->pose, pose);
+      const State pose = posed_state(model, o->model);
       const SweepResult result = sweep(model, pose, request);
 
       const char* separator = o->csv ? "," : "\t";
