@@ -4,14 +4,12 @@
 // moments are force times moment arm, summed by the groups' named directions.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <random>
 #include <thread>
 #include <vector>
 
 #include "common/ShippedModel.h"
+#include "model/AllocationCounter.h"
 #include "reconsim/model/Kinematics.h"
 #include "reconsim/model/ModelCompare.h"
 #include "reconsim/model/MusclePath.h"
@@ -19,99 +17,10 @@
 #include "reconsim/model/Sweep.h"
 #include "reconsim/model/Units.h"
 
-// ---------------------------------------------------------------------------
-// Counting heap allocations: the global operator new of this test program counts
-// calls made by a thread while its flag is set (gtest and other threads may
-// allocate at any time; only the measured call is counted).
-namespace {
-thread_local bool g_counting = false;
-std::atomic<long> g_allocations{0};
-
-void* allocate(std::size_t size) {
-  if (g_counting) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-
-void* allocate_aligned(std::size_t size, std::align_val_t alignment) {
-  if (g_counting) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  const std::size_t a = static_cast<std::size_t>(alignment);
-  const std::size_t rounded = ((size == 0 ? 1 : size) + a - 1) / a * a;
-  if (void* p = std::aligned_alloc(a, rounded)) return p;
-  throw std::bad_alloc();
-}
-
-// Counts the allocations `f` makes on this thread.
-template <class F>
-long allocations_during(F&& f) {
-  const long before = g_allocations.load();
-  g_counting = true;
-  f();
-  g_counting = false;
-  return g_allocations.load() - before;
-}
-}  // namespace
-
-void* operator new(std::size_t size) {
-  return allocate(size);
-}
-void* operator new[](std::size_t size) {
-  return allocate(size);
-}
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  try {
-    return allocate(size);
-  } catch (...) {
-    return nullptr;
-  }
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  try {
-    return allocate(size);
-  } catch (...) {
-    return nullptr;
-  }
-}
-void* operator new(std::size_t size, std::align_val_t a) {
-  return allocate_aligned(size, a);
-}
-void* operator new[](std::size_t size, std::align_val_t a) {
-  return allocate_aligned(size, a);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, const std::nothrow_t&) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, const std::nothrow_t&) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-
 namespace reconsim {
 namespace {
 
+using test::allocations_during;
 using test::lower_limb;
 
 void random_pose(const Model& model, std::mt19937& rng, State& state) {

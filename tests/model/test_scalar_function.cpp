@@ -1,43 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
-#include <new>
 #include <stdexcept>
 #include <vector>
 
+#include "model/AllocationCounter.h"
 #include "reconsim/model/ScalarFunction.h"
-
-// Counts global allocations so a test can prove value() does not allocate. Replacing the global
-// operator new affects the whole test binary; it only forwards to malloc and counts. noinline
-// keeps GCC from pairing an inlined new with free() and warning (-Wmismatched-new-delete).
-namespace {
-std::atomic<long> g_allocation_count{0};
-}  // namespace
-
-[[gnu::noinline]] void* operator new(std::size_t size) {
-  g_allocation_count.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-// The nothrow form too (std::stable_sort's buffer uses it), so that every new the
-// binary makes is paired with the delete below: AddressSanitizer checks the pairs.
-[[gnu::noinline]] void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  g_allocation_count.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(size == 0 ? 1 : size);
-}
-[[gnu::noinline]] void operator delete(void* p) noexcept {
-  std::free(p);
-}
-[[gnu::noinline]] void operator delete(void* p, const std::nothrow_t&) noexcept {
-  std::free(p);
-}
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
 
 namespace reconsim {
 namespace {
@@ -263,18 +233,16 @@ TEST(ScalarFunctionSpline, ValueDoesNotAllocate) {
   const ScalarFunction f = knee_spline();
   const std::vector<double> t = samples(-150, 30, 1000);
   double sum = 0.0;
-  const long before = g_allocation_count.load();
-  for (double v : t) sum += f.value(v) + f.derivative(v);
-  const long after = g_allocation_count.load();
-  EXPECT_EQ(after - before, 0);
+  EXPECT_EQ(test::allocations_during([&] {
+              for (double v : t) sum += f.value(v) + f.derivative(v);
+            }),
+            0);
   EXPECT_TRUE(std::isfinite(sum));
 
   // The counter does see allocations (so the zero above means something).
-  const long before_vector = g_allocation_count.load();
-  std::vector<double>* allocated = new std::vector<double>(t);
-  const long after_vector = g_allocation_count.load();
+  std::vector<double>* allocated = nullptr;
+  EXPECT_GE(test::allocations_during([&] { allocated = new std::vector<double>(t); }), 2);
   delete allocated;
-  EXPECT_GE(after_vector - before_vector, 2);
 }
 
 TEST(ScalarFunctionSpline, NonFiniteArgument) {
