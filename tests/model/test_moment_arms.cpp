@@ -65,9 +65,11 @@ void random_pose(const Model& model, std::mt19937& rng, double margin, State& st
 
 // Checks every muscle of `model` about every coordinate at the state's pose:
 // moment_arm() and moment_arms() against the finite difference. Returns how many
-// (muscle, coordinate) pairs were compared.
-int check_against_finite_differences(const Model& model, State& state, double h, double tolerance,
-                                     const std::string& where, double* max_error = nullptr) {
+// (muscle, coordinate) pairs were compared: a caller checks it, because a muscle near a
+// range boundary is skipped, and a check that skipped every muscle would pass.
+[[nodiscard]] int check_against_finite_differences(const Model& model, State& state, double h,
+                                                   double tolerance, const std::string& where,
+                                                   double* max_error = nullptr) {
   const int n = static_cast<int>(model.coordinates.size());
   const int muscles = static_cast<int>(model.muscles.size());
   // Every muscle's length at q + h and q - h in each coordinate: [coordinate][muscle].
@@ -146,17 +148,21 @@ TEST(MomentArms, ShippedModelAtTheDefaultPoseAndAcrossTheWholeKneeRange) {
                               model.coordinates[c].range_max - 2 * kStep);
     }
   };
+  const int pairs = static_cast<int>(model.muscles.size() * model.coordinates.size());
   State state(model);
   inside(state);
-  check_against_finite_differences(model, state, kStep, 1e-6, "default pose");
+  EXPECT_GT(check_against_finite_differences(model, state, kStep, 1e-6, "default pose"),
+            pairs * 9 / 10);
   const int knee = test::coordinate("knee_angle");
-  for (int deg = -90; deg <= 0; ++deg) {
+  int compared = 0, poses = 0;
+  for (int deg = -90; deg <= 0; ++deg, ++poses) {
     state.q = State(model).q;
     state.q[knee] = degrees_to_radians(deg);
     inside(state);
-    check_against_finite_differences(model, state, kStep, 1e-6,
-                                     "knee " + std::to_string(deg) + " deg");
+    compared += check_against_finite_differences(model, state, kStep, 1e-6,
+                                                 "knee " + std::to_string(deg) + " deg");
   }
+  EXPECT_GT(compared, poses * pairs * 9 / 10);
 }
 
 TEST(MomentArms, AMuscleSpanningNoJointOfACoordinateHasNoMomentArmAboutIt) {
@@ -352,14 +358,18 @@ Model spline_chain_model() {
   return model;
 }
 
+// The models built in code have no ranges on their points: every pair is compared.
 void check_random_poses(const Model& model, int poses, unsigned seed, const char* what) {
   State state(model);
   std::mt19937 rng(seed);
+  int compared = 0;
   for (int p = 0; p < poses; ++p) {
     random_pose(model, rng, 2.0 * kSmallStep, state);
-    check_against_finite_differences(model, state, kSmallStep, 1e-9,
-                                     std::string(what) + " pose " + std::to_string(p));
+    compared += check_against_finite_differences(model, state, kSmallStep, 1e-9,
+                                                 std::string(what) + " pose " + std::to_string(p));
   }
+  EXPECT_EQ(compared, poses * static_cast<int>(model.muscles.size() * model.coordinates.size()))
+      << what;
 }
 
 TEST(MomentArms, JointTranslationsThatAreSplinesOfTheCoordinateMatchAFiniteDifference) {
@@ -433,7 +443,9 @@ TEST(MomentArms, TheRootNeedNotBeTheParentOfAnyJoint) {
   const Model& original = lower_limb();
   State reference(original);
   std::mt19937 rng(5);
-  for (int p = 0; p < 30; ++p) {
+  const int poses = 30;
+  int compared = 0;
+  for (int p = 0; p < poses; ++p) {
     random_pose(original, rng, 2.0 * kStep, reference);
     state.q = reference.q;
     update_kinematics(original, reference);
@@ -448,9 +460,11 @@ TEST(MomentArms, TheRootNeedNotBeTheParentOfAnyJoint) {
             << model.muscles[m].name << " about " << model.coordinates[c].name;
       }
     }
-    check_against_finite_differences(model, state, kStep, 1e-6,
-                                     "rooted at the toes, pose " + std::to_string(p));
+    compared += check_against_finite_differences(model, state, kStep, 1e-6,
+                                                 "rooted at the toes, pose " + std::to_string(p));
   }
+  EXPECT_GT(compared,
+            poses * static_cast<int>(model.muscles.size() * model.coordinates.size()) * 9 / 10);
 }
 
 TEST(MomentArms, AViaPointSwitchesTheMomentArmOnlyInsideItsRange) {
