@@ -1,15 +1,11 @@
 # The plot maker tool (plugins/plot_maker) in the host.
-reconsim_gui_test(test_gui_plot_maker PlotMakerTest.cpp
-  liveCurveEqualsComputePlot chartIsDrawnInTheTool snapshotSurvivesEdits followsPoseInOneUpdate
-  cursorReadsCurves exportsFiles removedMuscleIsDroppedAndComesBack
-  modelClosedAndReopened)
+reconsim_gui_test(test_gui_plot_maker PlotMakerTest.cpp)
 add_dependencies(test_gui_plot_maker reconsim_plot_maker)
 
 # With the joint editor (engineer C's plugins/joint_editor): tools that meet only
 # through the session.
 if(TARGET reconsim_joint_editor)
-  reconsim_gui_test(test_gui_tools_together ToolsTogetherTest.cpp
-    kneeSplineDragChangesPlottedMomentArm threeToolsOnTheDefaultModel)
+  reconsim_gui_test(test_gui_tools_together ToolsTogetherTest.cpp)
   add_dependencies(test_gui_tools_together reconsim_plot_maker reconsim_joint_editor
                    reconsim_muscle_editor)
 endif()
