@@ -1,14 +1,16 @@
-// The motion player tool in the host, on the shipped model (issue 9 part 3): the walk of
-// ../shared/data scrubbed to a frame poses the session at exactly the mapped and clamped
-// values of that frame (apply_motion_frame), which the viewer shows; Play runs on wall-clock
-// time times the speed and Pause stops it, with nothing on the undo stack; a mapping with an
-// unknown coordinate shows its line and the old one stays; a malformed motion shows
-// file:line. The walk's tests skip when ../shared/data is absent; a small motion written
-// here covers the rest.
+// The motion player tool in the host, on the shipped model: the walk of ../shared/data
+// scrubbed to a frame poses the session at exactly the mapped and clamped values of that
+// frame (apply_motion_frame), which the viewer shows; Play moves the play head and Pause
+// stops it where it is, with nothing on the undo stack; a motion that does not loop stops
+// at its end, one that loops wraps; a mapping with an unknown coordinate shows its line and
+// the old one stays; a malformed motion shows file:line. How far the play head moves in a
+// given time (the speed, the wrap) is MotionPlayback's, tested with exact seconds in
+// tests/plugins/test_motion_playback.cpp: here nothing depends on how fast the machine
+// is, only on what eventually happens. The walk's tests skip when ../shared/data is
+// absent; a small motion written here covers the rest.
 #include <QCheckBox>
 #include <QDir>
 #include <QDoubleSpinBox>
-#include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
@@ -228,7 +230,7 @@ class MotionPlayerTest : public QObject {
     QVERIFY(!document_->isModified());
   }
 
-  void playAdvancesByWallClockTimesSpeedAndPauseStops() {
+  void playAdvancesAndPauseStops() {
     if (!QFileInfo::exists(kWalk)) QSKIP("../shared/data/opensim-models is absent");
     QVERIFY2(openMotion(kWalk), qPrintable(status()));
     const Motion walk = read_motion(kWalk.toStdString());
@@ -237,26 +239,15 @@ class MotionPlayerTest : public QObject {
     const double start = currentTime();
     QCOMPARE(start, walk.time.front());
     auto* play = child<QPushButton>(QStringLiteral("playPause"));
-    QElapsedTimer wall;
-    wall.start();
     play->click();
     QVERIFY(isPlaying());
-    QTest::qWait(300);
-    const double beforePause = wall.nsecsElapsed() * 1e-9;
+    QCOMPARE(play->text(), QStringLiteral("Pause"));
+    QTRY_VERIFY_WITH_TIMEOUT(currentTime() > start, 10000);
     play->click();  // Pause
-    const double afterPause = wall.nsecsElapsed() * 1e-9;
     QVERIFY(!isPlaying());
+    QCOMPARE(play->text(), QStringLiteral("Play"));
     const double paused = currentTime();
-    const double advanced = paused - start;
-    // About 2 x 0.3 s (timers are not exact; a frame takes the viewer tens of ms here).
-    QVERIFY2(advanced > 0.3 && advanced < 1.2, qPrintable(QString::number(advanced)));
-    // Exactly: 2 x the wall-clock time from Play to Pause, which stops it where the clock is
-    // (less the microseconds between starting this timer and the player's).
-    QVERIFY2(advanced >= 2.0 * beforePause - 2e-3 && advanced <= 2.0 * afterPause + 1e-9,
-             qPrintable(QStringLiteral("%1 s in %2 to %3 s of wall-clock time")
-                            .arg(advanced)
-                            .arg(beforePause)
-                            .arg(afterPause)));
+    QVERIFY2(paused > start && paused <= walk.time.back(), qPrintable(QString::number(paused)));
     // The pose is the motion's at the play head (between frames: interpolated, clamped).
     const ResolvedMapping mapping =
         resolve_mapping(opensim_gait_to_lower_limb_1990(), model(), walk);
@@ -287,41 +278,29 @@ class MotionPlayerTest : public QObject {
     auto* play = child<QPushButton>(QStringLiteral("playPause"));
     child<QDoubleSpinBox>(QStringLiteral("speed"))->setValue(4.0);
 
-    // Without loop: from the last frame but one, 4x runs past the end in 300 ms and stops.
+    // Without loop: from the last frame but one, it plays to the end and stops there.
     loop->setChecked(false);
     slider->setValue(1);
     play->click();
-    QTRY_VERIFY_WITH_TIMEOUT(!isPlaying(), 2000);
+    QTRY_VERIFY_WITH_TIMEOUT(!isPlaying(), 10000);
     QCOMPARE(currentTime(), 1.0);
     QVERIFY(std::abs(document_->state().q[coordinate("knee_angle")] - degrees_to_radians(-30.0)) <
             kExact);
 
-    // With loop, at 2x: it wraps to the start and goes on.
+    // With loop, from the middle: it passes the end, wraps to the start and goes on, so
+    // the play head comes back below where it started while still playing.
+    // At 1x the play head stays below the middle for half a second of each cycle, long
+    // enough for QTRY's polling to see it however slowly the viewer draws.
     loop->setChecked(true);
-    child<QDoubleSpinBox>(QStringLiteral("speed"))->setValue(2.0);
+    child<QDoubleSpinBox>(QStringLiteral("speed"))->setValue(1.0);
     slider->setValue(1);
-    QElapsedTimer wall;
-    wall.start();
+    const double middle = currentTime();
+    QCOMPARE(middle, 0.5);
     play->click();
-    QTest::qWait(300);
-    // Still playing after more than the 0.5 s left (0.25 s at 2x): it wrapped.
+    QTRY_VERIFY_WITH_TIMEOUT(currentTime() < middle, 10000);
     QVERIFY(isPlaying());
-    const double beforePause = wall.nsecsElapsed() * 1e-9;
     play->click();
-    const double afterPause = wall.nsecsElapsed() * 1e-9;
-    // Paused where the clock was: 0.5 s + 2 x the time played, modulo the 1 s motion.
-    const double t = currentTime();
-    QVERIFY2(t >= 0.0 && t <= 1.0, qPrintable(QString::number(t)));
-    const double low = 2.0 * beforePause - 2e-3, high = 2.0 * afterPause;
-    // One number of wraps fits unless Pause itself took half a second (a stalled machine).
-    if (high - low >= 1.0) QSKIP("the machine is too slow to time the wrap");
-    const double played = (t - 0.5) + std::round(0.5 * (low + high) - (t - 0.5));
-    QVERIFY2(played >= low && played <= high,
-             qPrintable(QStringLiteral("at %1 s: played %2 s, expected %3 to %4 s")
-                            .arg(t)
-                            .arg(played)
-                            .arg(low)
-                            .arg(high)));
+    QVERIFY(!isPlaying());
     QCOMPARE(document_->undoStack()->count(), 0);
   }
 
