@@ -1,6 +1,6 @@
 -- Femoral derotation osteotomy: the femur cut across the shaft below the lesser
 -- trochanter and the distal fragment (the shaft, the knee and the leg) turned about the
--- shaft axis, a correction of excessive femoral anteversion (issue 8, part 4). Turning
+-- shaft axis, a correction of excessive femoral anteversion. Turning
 -- the distal fragment externally by D degrees against the head and neck lowers the
 -- anteversion by D.
 --

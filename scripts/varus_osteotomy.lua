@@ -1,7 +1,7 @@
 -- Varus osteotomy of the proximal femur: an intertrochanteric cut below the femoral
 -- neck and the greater trochanter, the distal fragment (the shaft, the knee and the
--- leg) turned in the frontal plane so that the neck-shaft angle falls by V degrees
--- (issue 8, part 4). The head, neck and greater trochanter stay, with the gluteus
+-- leg) turned in the frontal plane so that the neck-shaft angle falls by V degrees.
+-- The head, neck and greater trochanter stay, with the gluteus
 -- medius and minimus insertions; the hip abductors' moment is reported.
 --
 -- Geometry, femur frame (X anterior, Y superior, Z lateral; origin the centre of the

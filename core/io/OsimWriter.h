@@ -1,4 +1,4 @@
-// Exporting a model to OpenSim 4 (.osim, XML; issue 9, part 2), so that a model
+// Exporting a model to OpenSim 4 (.osim, XML), so that a model
 // operated on here goes back to OpenSim. OsimReader.h reads the file back into an
 // equal model: the same muscle-tendon lengths and moment arms at every pose.
 //

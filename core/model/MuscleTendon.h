@@ -48,7 +48,7 @@ struct MuscleTendonEquilibrium {
 // muscle-tendon length for one muscle's parameters, interpolated by cubic Hermite
 // pieces (slopes from the implicit function theorem). It only moves the start of
 // the Newton steps: from it about one step reaches the tolerance instead of about
-// two and a half from the generic guess (issue 3's speed target). The samples are
+// two and a half from the generic guess (a full pose in under 10 us). The samples are
 // solved when first needed, each on its own (so the table's numbers do not depend
 // on the order of use), and kept in the State per muscle: fixed size, so filling
 // it allocates nothing; a sweep solves only the few samples its lengths reach.

@@ -1,4 +1,4 @@
-// Running Lua 5.4 surgery scripts in a sandbox (issue 4): only the base, table,
+// Running Lua 5.4 surgery scripts in a sandbox: only the base, table,
 // string, math and utf8 libraries, `io` and `os` in restricted forms, `require`,
 // `dofile` and `loadfile` limited to Lua text in the allowed folders
 // (ScriptSandbox.h: every file a script touches goes through its one gate), and

@@ -1,4 +1,4 @@
-// The one gate every file access of a script goes through (issue 15): require,
+// The one gate every file access of a script goes through: require,
 // dofile, loadfile, io.open, io.lines, model loading and every writer ask the
 // sandbox for a path, and open only the path it returns.
 //

@@ -1,4 +1,4 @@
-// How an osteotomy cuts the bone surfaces (issue 8, part 2). Core has no mesh
+// How an osteotomy cuts the bone surfaces. Core has no mesh
 // clipping: VTK's vtkClipClosedSurface does it (core/render/BoneCut.h), and the
 // render layer registers a cutter here at start-up (render/OsteotomyBones.h), the
 // way VTK's object factories register implementations. Without one (a program

@@ -1,4 +1,4 @@
-// Surgical edits of a model (issue 4, part 1): each one a value with its
+// Surgical edits of a model: each one a value with its
 // parameters, validated against the model before anything changes, and written out
 // as one line of the Lua procedure API (core/script binds the same names).
 //

@@ -1,4 +1,4 @@
-// The osteotomy operation (issue 8, part 1): which side of the cutting plane moves,
+// The osteotomy operation: which side of the cutting plane moves,
 // and the joint of constants that holds the fragment's repositioning.
 //
 // Sides. Each joint attached to the cut segment has an origin in the segment's frame

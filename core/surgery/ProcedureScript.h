@@ -1,4 +1,4 @@
-// A procedure as a script that runs on its own (issue 15): `reconsim run saved.lua
+// A procedure as a script that runs on its own: `reconsim run saved.lua
 // --out DIR` loads the model the procedure was made on, replays each operation and
 // saves the operated model into DIR (model.jnt, model.msl and any made bones). m:save_procedure, the GUI's File >
 // Export procedure and a study's record all write this form; m:procedure() is the

@@ -1,4 +1,4 @@
-// A model being operated on (issue 4): the current model, the original as loaded,
+// A model being operated on: the current model, the original as loaded,
 // undo and redo to any depth, and the procedure so far as a Lua script.
 #pragma once
 

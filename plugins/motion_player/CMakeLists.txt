@@ -1,4 +1,4 @@
-# The motion player tool (issue 9 part 3, section 7.3's animation sequences): plays a
+# The motion player tool (section 7.3's animation sequences): plays a
 # recorded .mot/.sto through the session's model. Logic in MotionPlayback, no widgets.
 reconsim_add_plugin(reconsim_motion_player
   SOURCES MotionPlayerPlugin.cpp MotionPlayerPlugin.h MotionPlayerWidget.cpp

@@ -1,4 +1,4 @@
-// The motion player tool (issue 9 part 3; section 7.3's animation sequences): a recorded
+// The motion player tool (section 7.3's animation sequences): a recorded
 // walk played through the model in the viewer.
 #pragma once
 

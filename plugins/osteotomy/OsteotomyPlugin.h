@@ -1,4 +1,4 @@
-// The osteotomy tool (issue 8, part 5): the bone-cutting tool section 3.4 of the
+// The osteotomy tool: the bone-cutting tool section 3.4 of the
 // dissertation names, "to orient a cutting plane in order to cut and reposition
 // sections of bone".
 #pragma once

@@ -1,4 +1,4 @@
-// What `reconsim` tells the user (issue 15, items 8 and 9): an error printed once,
+// What `reconsim` tells the user: an error printed once,
 // "did you mean" for a misspelt name, a warning for an implausible amount (with
 // the likely unit), and CSV names quoted so that they read back as one column.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// `reconsim motion` and `reconsim animate --motion` run as a user runs them (issue 9): the
+// `reconsim motion` and `reconsim animate --motion` run as a user runs them: the
 // walk's curves equal core/plot's, bit for bit, in CSV and .sto; bad mappings and motions
 // give their file:line. A small motion written here covers what needs no ../shared/data.
 #include <gtest/gtest.h>

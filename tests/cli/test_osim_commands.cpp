@@ -1,4 +1,4 @@
-// `reconsim import` and `reconsim export` (issue 9, part 4), and an .osim file as the
+// `reconsim import` and `reconsim export`, and an .osim file as the
 // MODEL of any command: run as a user runs them.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -110,7 +110,7 @@ TEST_F(OsimCommands, BadInputGivesAClearError) {
 namespace reconsim {
 namespace {
 
-// The walk through the model it was recorded for (issue 9): every column drives the
+// The walk through the model it was recorded for: every column drives the
 // coordinate of its name, all 92 muscles' lengths along the 211 frames, and a few
 // rendered frames of the walk with OpenSim's own bones.
 TEST_F(OsimCommands, TheWalkPlaysThroughGait2392) {

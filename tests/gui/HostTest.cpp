@@ -218,7 +218,7 @@ class HostTest : public QObject {
   }
 
   void opensimModelOpensAndSavesAsOpenSim() {
-    // File > Open takes an .osim (issue 9); Save As with an .osim name writes one, and
+    // File > Open takes an .osim; Save As with an .osim name writes one, and
     // saving never goes over the OpenSim file without asking (tested through saveAs).
     const QString gait = QStringLiteral(RECONSIM_SHARED_DATA_DIR) +
                          QStringLiteral("/opensim-models/gait2392_simbody.osim");

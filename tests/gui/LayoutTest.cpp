@@ -1,4 +1,4 @@
-// The main window's layout (issue 15, item 6): the first start fills the screen
+// The main window's layout: the first start fills the screen
 // with the model viewer in the middle and every other tool in one tabbed dock
 // area; the layout the user leaves is there at the next start; Window > Reset
 // layout brings the first start's back; a closed model is no longer drawn.

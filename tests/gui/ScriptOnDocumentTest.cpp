@@ -1,4 +1,4 @@
-// A script run from the GUI edits the open document (issue 15, item 7): what
+// A script run from the GUI edits the open document: what
 // Scripts > Run and the Lua console do to rs.document() is one undo step of the
 // document, in its procedure log and seen by the tools; Edit > Undo takes it
 // back; a failing script changes nothing; what a script prints reaches the

@@ -1,5 +1,5 @@
 // OpenSim motions (.mot, .sto) and the coordinate mapping that plays them through a model
-// (issue 9 part 3, section 7.3): the walk of ../shared/data reads with its counts and
+// (section 7.3): the walk of ../shared/data reads with its counts and
 // values, both header dialects and both separators read, a written storage reads back
 // bit for bit, every defect is one ParseError at its line, and the mapping's text, signs
 // and unit conversion are what they say.

@@ -1,4 +1,4 @@
-// Exporting to OpenSim (.osim) and reading the file back (issue 9, part 2): the
+// Exporting to OpenSim (.osim) and reading the file back: the
 // shipped 1990 model gives the same muscle-tendon lengths and moment arms at 1,000
 // random poses (to 1e-9 m), although its knee angle drives two joints and its joints
 // rotate in SIMM's orders; what OpenSim cannot hold is refused with the reason.

@@ -1,4 +1,4 @@
-// OpenSim .osim import (issue 9, part 1). The OpenSim models of ../shared/data import
+// OpenSim .osim import. The OpenSim models of ../shared/data import
 // with every body, joint, coordinate and muscle the XML holds (counted here with
 // pugixml); body placements and muscle-tendon lengths equal a reference this test
 // computes from the XML by OpenSim's semantics, written from scratch below (offset

@@ -1,4 +1,4 @@
--- Amounts with their units and names that help (issue 15, item 9): "1.5 cm" makes
+-- Amounts with their units and names that help: "1.5 cm" makes
 -- exactly the model 0.015 makes, a bad unit is a clear error, and an unknown name
 -- suggests the closest ones. Run by ctest through `reconsim run`. (The warning
 -- for an implausible amount goes to stderr: tests/cli checks it.)

@@ -1,4 +1,4 @@
--- The model's markers as a script reads them (issue 8): m:markers, m:marker and
+-- The model's markers as a script reads them: m:markers, m:marker and
 -- m:marker_position on the shipped model's landmarks; positions move with their segment
 -- and keep their distances; a saved model keeps them; an unknown name is an error.
 -- Run by ctest through `reconsim run`.

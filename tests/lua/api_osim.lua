@@ -1,4 +1,4 @@
--- OpenSim models from a script (issue 9): the shipped model saved as .osim with
+-- OpenSim models from a script: the shipped model saved as .osim with
 -- m:save_osim and loaded back with rs.load gives the same muscle lengths and moment
 -- arms at several poses; the copy's coordinates and muscles have the same names.
 -- Run by ctest through `reconsim run`.

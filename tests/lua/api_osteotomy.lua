@@ -1,4 +1,4 @@
--- m:osteotomy as a script uses it (issue 8): a femoral derotation changes the
+-- m:osteotomy as a script uses it: a femoral derotation changes the
 -- muscles that cross the cut and no other, the pose survives the new segment and
 -- joint, undo and redo, the procedure replays the cut, the saved model keeps it,
 -- and a bad key or value is an error. Run by ctest through `reconsim run`.

@@ -1,5 +1,5 @@
 -- rs.plot_data with muscles = {...}, sum = true: one curve, the sum of the listed
--- muscles' own curves, labelled "A + B + C" (issue 15, item 9). Run by ctest
+-- muscles' own curves, labelled "A + B + C". Run by ctest
 -- through `reconsim run`.
 local rs = require("reconsim")
 local m = rs.load_default()

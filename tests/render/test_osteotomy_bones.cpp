@@ -1,4 +1,4 @@
-// An osteotomy cuts the segment's bones (issue 8, part 2): with the render layer's
+// An osteotomy cuts the segment's bones: with the render layer's
 // cutter installed (render/OsteotomyBones.h), a femoral cut on the shipped model
 // splits r_femur into two closed made bones, one per fragment, that together hold
 // the femur's volume; saving writes them beside the joint file and the saved model

@@ -1,4 +1,4 @@
-// The osteotomy procedures in scripts/ (issue 8, part 4): chiari_osteotomy.lua,
+// The osteotomy procedures in scripts/: chiari_osteotomy.lua,
 // femoral_derotation.lua and varus_osteotomy.lua run, write what they promise, the same
 // bytes twice, and the engine's own numbers (the same cuts made here in C++ through
 // apply_operation(Osteotomy)); and Chapter 6's finding holds: a steeper Chiari cut

@@ -1,4 +1,4 @@
-// The surgery procedure scripts in scripts/ (issue 4, part 6): each runs, writes the
+// The surgery procedure scripts in scripts/: each runs, writes the
 // files it promises, gives the engine's own numbers (computed here in C++ with the
 // same edits) and the same bytes on a second run.
 #include <gtest/gtest.h>

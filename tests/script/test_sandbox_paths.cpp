@@ -1,4 +1,4 @@
-// The sandbox's one gate for files (issue 15, item 3): every way a script names a
+// The sandbox's one gate for files: every way a script names a
 // file (require, dofile, loadfile, io.open, io.lines, model loading, the writers)
 // resolves the path the way the kernel will, symlinks included, and opens nothing
 // outside the allowed folders. Relative writes land in the output folder and

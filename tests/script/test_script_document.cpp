@@ -1,4 +1,4 @@
-// What a host gives a script and gets back (issue 15, items 7 and 9): print output
+// What a host gives a script and gets back: print output
 // through a callback, the open document as reconsim.document() with the operations
 // the script applied to it, and m:save_procedure's script, which replays on its own.
 #include <gtest/gtest.h>

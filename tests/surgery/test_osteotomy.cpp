@@ -1,4 +1,4 @@
-// The osteotomy (issue 8, part 1) on the shipped model: which side of the plane
+// The osteotomy on the shipped model: which side of the plane
 // moves, the joint that holds the repositioning, what it does to the muscles, undo,
 // save and load, and the rejection of bad input.
 #include <gtest/gtest.h>

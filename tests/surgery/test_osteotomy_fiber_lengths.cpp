@@ -1,4 +1,4 @@
-// The osteotomy's option to keep normalized fiber lengths (issue 8, part 1): with
+// The osteotomy's option to keep normalized fiber lengths: with
 // keep_fiber_lengths, every muscle whose path the cut changes gets the tendon slack
 // length that gives it, at the model's default pose and full activation, the same
 // equilibrium fiber length (and so force) as before; the others are untouched.

@@ -1,4 +1,4 @@
-// Property tests of undo, redo and replay (issue 4): random sequences of random
+// Property tests of undo, redo and replay: random sequences of random
 // valid operations on the shipped model. Undoing everything gives back exactly the
 // original model; redoing everything gives exactly the model after the sequence;
 // re-applying the recorded operations to a fresh session reproduces it exactly.
