@@ -9,7 +9,6 @@ namespace reconsim::joint_editor {
 
 namespace {
 const char* const kAxisComponents[3] = {"x", "y", "z"};
-constexpr double kMillimetresPerMetre = 1000.0;
 
 // The number typed, or false when the text is none (or not finite).
 bool readNumber(const QString& text, double* value) {

@@ -13,7 +13,6 @@
 namespace reconsim::muscle_editor {
 
 namespace {
-constexpr double kMillimetresPerMetre = 1000.0;
 const char* const kAxisNames[3] = {"x", "y", "z"};
 
 const std::array<ParameterField, MuscleEditorLogic::kParameterCount> kParameters = {{
