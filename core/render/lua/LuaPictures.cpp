@@ -17,12 +17,6 @@ namespace reconsim::render::lua {
 
 namespace {
 
-// A coordinate value as scripts give it: degrees for rotational coordinates, metres
-// for translational ones.
-double from_user(const Coordinate& c, double value) {
-  return c.kind == CoordinateKind::Rotational ? degrees_to_radians(value) : value;
-}
-
 // How rs.render and rs.animate draw (docs/glossary.md).
 const std::vector<std::string> kPictureKeys = {
     "view",       "width",       "height",      "color_by",   "highlight",       "wireframe",
@@ -87,8 +81,8 @@ int animate(lua_State* L) {
   const int c = view.model->find_coordinate(animation.coordinate);
   if (c < 0) throw std::invalid_argument("unknown coordinate '" + animation.coordinate + "'");
   const Coordinate& coordinate = view.model->coordinates[c];
-  animation.from = from_user(coordinate, args.number("from", 0));
-  animation.to = from_user(coordinate, args.number("to", 0));
+  animation.from = coordinate_from_user(coordinate, args.number("from", 0));
+  animation.to = coordinate_from_user(coordinate, args.number("to", 0));
   animation.frames = args.integer("frames", animation.frames);
   animation.frames_per_second = args.integer("fps", animation.frames_per_second);
   const bool movie = out.size() > 4 && out.compare(out.size() - 4, 4, ".ogv") == 0;
