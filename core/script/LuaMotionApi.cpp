@@ -235,8 +235,7 @@ int module_motion(lua_State* L) {
     const Coordinate& c = model.coordinates[model.find_coordinate(series.coordinates[k])];
     std::vector<double> user(series.coordinate_values[k].size());
     for (std::size_t f = 0; f < user.size(); ++f) {
-      const double si = series.coordinate_values[k][f];
-      user[f] = c.kind == CoordinateKind::Rotational ? radians_to_degrees(si) : si;
+      user[f] = coordinate_to_user(c, series.coordinate_values[k][f]);
     }
     push_numbers(L, user);
     lua_setfield(L, -2, series.coordinates[k].c_str());

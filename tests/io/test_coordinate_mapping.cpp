@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/ShippedModel.h"
+#include "common/ShippedModel.h"
 #include "reconsim/io/CoordinateMapping.h"
 #include "reconsim/io/MotionFile.h"
 
