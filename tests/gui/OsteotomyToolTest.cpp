@@ -23,6 +23,7 @@
 #include "gui/logic/DocumentSession.h"
 #include "common/PluginRegistry.h"
 #include "gui/widgets/MainWindow.h"
+#include "reconsim/render/OsteotomyBones.h"
 #include "reconsim/model/Evaluation.h"
 #include "reconsim/model/Kinematics.h"
 #include "reconsim/model/ModelCompare.h"
@@ -199,7 +200,7 @@ class OsteotomyToolTest : public QObject {
   // cut by `op`, at the session's pose.
   double momentAfter(const Osteotomy& op, int coordinate) const {
     Model cut = model();
-    apply_operation(cut, model(), op);
+    apply_operation(cut, model(), op, render::cut_segment_bones);
     State engine(cut);
     engine.q = document_->state().q;
     evaluate_pose(cut, engine);
@@ -309,7 +310,7 @@ class OsteotomyToolTest : public QObject {
     // The engine on a copy with the same operation, at the same pose.
     const Osteotomy op = femoralDerotation();
     Model expected = loaded_;
-    apply_operation(expected, loaded_, op);
+    apply_operation(expected, loaded_, op, render::cut_segment_bones);  // as the host cuts
     State engine(expected);
     engine.q = document_->state().q;
     evaluate_pose(expected, engine);
@@ -556,7 +557,7 @@ class OsteotomyToolTest : public QObject {
     QVERIFY(transformDistance(fromRows(viewNumbers("widgetTransform")), moved) < 1e-9);
     // The live panel: the engine's numbers for the typed operation.
     Model cut = loaded_;
-    apply_operation(cut, loaded_, op);
+    apply_operation(cut, loaded_, op, render::cut_segment_bones);
     State engine(cut);
     engine.q = document_->state().q;
     evaluate_pose(cut, engine);
