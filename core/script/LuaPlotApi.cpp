@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "reconsim/model/NameSuggestion.h"
+#include "reconsim/model/Units.h"
 #include "reconsim/script/CoordinateDirection.h"
 #include "reconsim/script/LuaBinding.h"
 
@@ -86,9 +87,9 @@ PlotData plot_data_from_arguments(const char* function, const LuaArgumentTable& 
   const Coordinate& coordinate = model.coordinates[c];
   // The coordinate's own range unless the script gives one (degrees or metres).
   spec.from =
-      args.has("from") ? lua::from_user(coordinate, args.number("from", 0)) : coordinate.range_min;
+      args.has("from") ? coordinate_from_user(coordinate, args.number("from", 0)) : coordinate.range_min;
   spec.to =
-      args.has("to") ? lua::from_user(coordinate, args.number("to", 0)) : coordinate.range_max;
+      args.has("to") ? coordinate_from_user(coordinate, args.number("to", 0)) : coordinate.range_max;
   if (args.has("from") || args.has("to")) {
     require_increasing_range(model, c, spec.from, spec.to, function);
   }
