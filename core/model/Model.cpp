@@ -56,6 +56,7 @@ int Model::find_joint(const std::string& n) const { return find_by_name(joints, 
 int Model::find_function(const std::string& n) const { return find_by_name(functions, n); }
 int Model::find_muscle(const std::string& n) const { return find_by_name(muscles, n); }
 int Model::find_group(const std::string& n) const { return find_by_name(groups, n); }
+int Model::find_wrap_object(const std::string& n) const { return find_by_name(wrap_objects, n); }
 
 double Model::builtin_parameter(MuscleParameter p) {
   switch (p) {

@@ -15,6 +15,7 @@
 #include "reconsim/model/Muscle.h"
 #include "reconsim/model/ScalarFunction.h"
 #include "reconsim/model/Segment.h"
+#include "reconsim/model/Wrap.h"
 
 namespace reconsim {
 
@@ -42,6 +43,8 @@ class Model {
   std::optional<Muscle> default_muscle;
   std::vector<Muscle> muscles;
   std::vector<MuscleGroup> groups;
+  // Wrap surfaces, each on a segment; muscles name them in Muscle::wraps.
+  std::vector<WrapObject> wrap_objects;
 
   // Bone surfaces made in this session that are not (yet) files: an osteotomy's two
   // fragments, keyed by the bone file name their segment lists ("bones/r_femur_cut.asc").
@@ -62,6 +65,7 @@ class Model {
   int find_function(const std::string& name) const;
   int find_muscle(const std::string& name) const;
   int find_group(const std::string& name) const;
+  int find_wrap_object(const std::string& name) const;
 
   // A muscle's parameter or curve with inheritance from the default muscle applied.
   // Parameters fall back to the built-in defaults below when neither sets them;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "reconsim/model/ScalarFunction.h"
+#include "reconsim/model/Wrap.h"
 
 namespace reconsim {
 
@@ -75,6 +76,8 @@ struct Muscle {
   std::string name;
   std::vector<PathPoint> points;
   std::vector<std::string> groups;  // names, in file order
+  // The wrap surfaces the path may pass over, in the order they are applied.
+  std::vector<MuscleWrap> wraps;
   std::array<std::optional<double>, kMuscleParameterCount> parameters;
   std::array<std::optional<ScalarFunction>, kMuscleCurveCount> curves;
   // Numbers the files carry that the model does not use, kept so that nothing is
