@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 
 namespace reconsim {
 
@@ -79,6 +80,38 @@ bool parse_wrap_quadrant(const std::string& text, WrapQuadrant& out) {
   if (axis.size() != 1 || axis[0] < 'x' || axis[0] > 'z') return false;
   out = WrapQuadrant{axis[0] - 'x', sign};
   return true;
+}
+
+std::string wrap_object_problem(const WrapObject& o) {
+  auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  switch (o.shape) {
+    case WrapShape::Sphere:
+      if (!positive(o.radius)) return "a sphere's radius must be > 0";
+      break;
+    case WrapShape::Cylinder:
+      if (!positive(o.radius)) return "a cylinder's radius must be > 0";
+      if (!positive(o.length)) return "a cylinder's length must be > 0";
+      break;
+    case WrapShape::Ellipsoid:
+      for (int i = 0; i < 3; ++i) {
+        if (!positive(o.dimensions[i])) return "each of an ellipsoid's three dimensions must be > 0";
+      }
+      break;
+    case WrapShape::Torus:
+      if (!positive(o.inner_radius) || !positive(o.outer_radius)) {
+        return "a torus's inner and outer radii must be > 0";
+      }
+      if (!(o.inner_radius < o.outer_radius)) {
+        return "a torus's inner (tube) radius must be smaller than its outer (ring) radius";
+      }
+      break;
+  }
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(o.translation[i]) || !std::isfinite(o.xyz_body_rotation[i])) {
+      return "translation and rotation must be finite numbers";
+    }
+  }
+  return "";
 }
 
 }  // namespace reconsim

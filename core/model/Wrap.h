@@ -84,4 +84,9 @@ bool parse_wrap_shape(const std::string& text, WrapShape& out);
 bool parse_wrap_method(const std::string& text, WrapMethod& out);
 bool parse_wrap_quadrant(const std::string& text, WrapQuadrant& out);
 
+// What is wrong with an object's sizes (every size its shape uses must be finite
+// and > 0; a torus's tube must be thinner than its ring), or "" when nothing is.
+// Readers and operations refuse such objects with this message.
+std::string wrap_object_problem(const WrapObject& object);
+
 }  // namespace reconsim
