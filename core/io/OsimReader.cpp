@@ -99,7 +99,7 @@ class Reader {
     read_forces();
     read_other_sets();
     find_meshes();
-    report_wrap_objects();
+    resolve_path_wraps();
     m.rebuild_groups();
 
     out_.loaded.warnings = std::move(doc_.warnings());
@@ -272,37 +272,129 @@ class Reader {
     }
   }
 
+  // WrapSphere, WrapCylinder, WrapEllipsoid and WrapTorus of a body, with OpenSim's
+  // defaults for what the file leaves out. Sizes are checked as SIMM's are.
   void read_wrap_objects(const pugi::xml_node& set, int segment) {
+    static const std::pair<const char*, WrapShape> kinds[] = {
+        {"WrapSphere", WrapShape::Sphere},
+        {"WrapCylinder", WrapShape::Cylinder},
+        {"WrapEllipsoid", WrapShape::Ellipsoid},
+        {"WrapTorus", WrapShape::Torus}};
     for (const pugi::xml_node& w : objects_of(set)) {
-      OsimWrapObject wrap;
+      WrapObject wrap;
       wrap.name = w.attribute("name").as_string();
-      wrap.type = w.name();
+      const std::string what = std::string(w.name()) + " " + wrap.name;
+      bool known_kind = false;
+      for (const auto& [element, shape] : kinds) {
+        if (named(w, element)) {
+          wrap.shape = shape;
+          known_kind = true;
+        }
+      }
+      if (!known_kind) {
+        doc_.fail(w, "wrap object " + wrap.name + ": <" + w.name() +
+                         "> is not a wrap type (WrapSphere, WrapCylinder, WrapEllipsoid or "
+                         "WrapTorus)");
+      }
+      if (wrap.name.empty()) doc_.fail(w, std::string("a <") + w.name() + "> without a name");
+      if (model().find_wrap_object(wrap.name) >= 0) {
+        doc_.fail(w, "a second wrap object named " + wrap.name);
+      }
       wrap.segment = segment;
       wrap.active = doc_.child_flag(w, "active", true);
-      wrap.quadrant = Document::child_text(w, "quadrant");
-      std::vector<double> v = doc_.child_numbers(w, "translation", 0);
-      if (v.size() == 3) wrap.translation = Eigen::Vector3d(v[0], v[1], v[2]);
-      v = doc_.child_numbers(w, "xyz_body_rotation", 0);
-      if (v.size() == 3) wrap.xyz_body_rotation = Eigen::Vector3d(v[0], v[1], v[2]);
-      for (pugi::xml_node p : w.children()) {
-        if (!is_element(p)) continue;
-        if (in_list(p.name(),
-                    {"active", "quadrant", "translation", "xyz_body_rotation", "display_preference",
-                     "color", "VisibleObject", "Appearance", "FrameGeometry"})) {
-          continue;
-        }
-        wrap.shape[p.name()] = doc_.numbers(p);
+      const std::string quadrant = Document::child_text(w, "quadrant");
+      if (!quadrant.empty() && !parse_wrap_quadrant(quadrant, wrap.quadrant)) {
+        doc_.fail(w.child("quadrant"), what + ": quadrant \"" + quadrant +
+                                           "\" is not one of all, x, +x, -x, y, +y, -y, z, +z, -z");
       }
-      wrap_nodes_.push_back(w);
-      out_.wrap_objects.push_back(std::move(wrap));
+      std::vector<double> v = doc_.child_numbers(w, "translation", 0);
+      if (!v.empty()) wrap.translation = vector_of_three(w, "translation", v, what);
+      v = doc_.child_numbers(w, "xyz_body_rotation", 0);
+      if (!v.empty()) wrap.xyz_body_rotation = vector_of_three(w, "xyz_body_rotation", v, what);
+      std::set<std::string> known = {"active", "quadrant", "translation", "xyz_body_rotation",
+                                     "display_preference", "color", "VisibleObject",
+                                     "Appearance", "FrameGeometry"};
+      switch (wrap.shape) {
+        case WrapShape::Sphere:
+          wrap.radius = doc_.child_number(w, "radius", 0.05);
+          known.insert("radius");
+          break;
+        case WrapShape::Cylinder:
+          wrap.radius = doc_.child_number(w, "radius", 1.0);
+          wrap.length = doc_.child_number(w, "length", 1.0);
+          known.insert({"radius", "length"});
+          break;
+        case WrapShape::Ellipsoid:
+          v = doc_.child_numbers(w, "dimensions", 0);
+          wrap.dimensions = v.empty() ? Eigen::Vector3d::Constant(-1.0)
+                                      : vector_of_three(w, "dimensions", v, what);
+          known.insert("dimensions");
+          break;
+        case WrapShape::Torus:
+          wrap.inner_radius = doc_.child_number(w, "inner_radius", 0.01);
+          wrap.outer_radius = doc_.child_number(w, "outer_radius", 0.05);
+          known.insert({"inner_radius", "outer_radius"});
+          break;
+      }
+      const std::string problem = wrap_object_problem(wrap);
+      if (!problem.empty()) doc_.fail(w, what + ": " + problem);
+      for (pugi::xml_node p : w.children()) {
+        if (is_element(p) && !known.count(p.name())) warn_unknown(p, what);
+      }
+      model().wrap_objects.push_back(std::move(wrap));
     }
   }
 
-  void report_wrap_objects() {
-    for (std::size_t i = 0; i < out_.wrap_objects.size(); ++i) {
-      const OsimWrapObject& w = out_.wrap_objects[i];
-      doc_.warn(wrap_nodes_[i], w.type + " " + w.name + " of body " + body_name(w.segment) +
-                                    " is kept but not yet used by the muscle paths");
+  Eigen::Vector3d vector_of_three(const pugi::xml_node& owner, const char* element,
+                                  const std::vector<double>& v, const std::string& what) {
+    if (v.size() != 3) {
+      doc_.fail(owner.child(element),
+                what + ": <" + element + "> needs three numbers, not " + std::to_string(v.size()));
+    }
+    return Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+
+  // A muscle's PathWrapSet: each PathWrap names a wrap object of any body (resolved
+  // after every body is read), an ellipsoid method and a 1-based range of path points.
+  void read_path_wraps(const pugi::xml_node& set, const std::string& muscle_name, int muscle) {
+    for (const pugi::xml_node& w : objects_of(set)) {
+      PendingPathWrap pending;
+      pending.node = w;
+      pending.muscle = muscle;
+      pending.object = Document::child_text(w, "wrap_object");
+      const std::string method = Document::child_text(w, "method");
+      if (!method.empty() && !parse_wrap_method(method, pending.wrap.method)) {
+        doc_.fail(w.child("method"), "muscle " + muscle_name + ", PathWrap " +
+                                         w.attribute("name").as_string() + ": method \"" + method +
+                                         "\" is not hybrid, midpoint or axial");
+      }
+      const std::vector<double> r = doc_.child_numbers(w, "range", 0);
+      if (!r.empty()) {
+        if (r.size() != 2) doc_.fail(w.child("range"), "a PathWrap's <range> needs two numbers");
+        pending.wrap.first = static_cast<int>(r[0]);
+        pending.wrap.last = static_cast<int>(r[1]);
+      }
+      pending_path_wraps_.push_back(pending);
+    }
+  }
+
+  void resolve_path_wraps() {
+    for (PendingPathWrap& p : pending_path_wraps_) {
+      Muscle& muscle = model().muscles[p.muscle];
+      const int object = model().find_wrap_object(p.object);
+      if (object < 0) {
+        doc_.fail(p.node.child("wrap_object") ? p.node.child("wrap_object") : p.node,
+                  "muscle " + muscle.name + " wraps over \"" + p.object +
+                      "\", which is not a wrap object of any body");
+      }
+      p.wrap.object = object;
+      const int points = static_cast<int>(muscle.points.size());
+      if (p.wrap.first > points || p.wrap.last > points) {
+        doc_.fail(p.node.child("range"), "muscle " + muscle.name + ": the range of its wrap over " +
+                                             p.object + " names a path point past its " +
+                                             std::to_string(points));
+      }
+      muscle.wraps.push_back(p.wrap);
     }
   }
 
@@ -1059,27 +1151,7 @@ class Reader {
     if (muscle.points.size() < 2) {
       doc_.fail(path, "muscle " + muscle.name + " has fewer than two path points");
     }
-    std::vector<std::string> wraps;
-    for (const pugi::xml_node& w : objects_of(path.child("PathWrapSet"))) {
-      OsimPathWrap wrap;
-      wrap.muscle = index;
-      wrap.wrap_object = Document::child_text(w, "wrap_object");
-      wrap.method = Document::child_text(w, "method");
-      const std::vector<double> r = doc_.child_numbers(w, "range", 0);
-      if (r.size() == 2) {
-        wrap.range_begin = static_cast<int>(r[0]);
-        wrap.range_end = static_cast<int>(r[1]);
-      }
-      wraps.push_back(wrap.wrap_object);
-      out_.path_wraps.push_back(wrap);
-    }
-    if (!wraps.empty()) {
-      std::string list;
-      for (const std::string& w : wraps) list += (list.empty() ? "" : ", ") + w;
-      doc_.warn(path.child("PathWrapSet"), "muscle " + muscle.name + " wraps over " + list +
-                                               ": not yet used; its path is the straight lines "
-                                               "between its points");
-    }
+    read_path_wraps(path.child("PathWrapSet"), muscle.name, index);
     for (pugi::xml_node c : path.children()) {
       if (!is_element(c)) continue;
       if (in_list(c.name(), {"PathPointSet", "PathWrapSet", "VisibleObject", "Appearance",
@@ -1187,7 +1259,13 @@ class Reader {
   std::set<std::string> joint_names_;
   std::vector<pugi::xml_node> segment_nodes_;
   std::vector<std::pair<pugi::xml_node, std::string>> mesh_nodes_;
-  std::vector<pugi::xml_node> wrap_nodes_;
+  struct PendingPathWrap {
+    pugi::xml_node node;
+    int muscle = -1;
+    std::string object;
+    MuscleWrap wrap;
+  };
+  std::vector<PendingPathWrap> pending_path_wraps_;
   std::vector<JointSpec> joints_;
   std::set<int> explicit_motion_;
   std::vector<int> child_joint_count_;

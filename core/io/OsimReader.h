@@ -41,34 +41,9 @@
 
 namespace reconsim {
 
-// A wrap object of a body (WrapCylinder, WrapEllipsoid, WrapSphere, WrapTorus),
-// kept for when muscle paths wrap; not used by the paths yet.
-struct OsimWrapObject {
-  std::string name;
-  std::string type;  // "WrapCylinder", ...
-  int segment = -1;
-  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
-  Eigen::Vector3d xyz_body_rotation = Eigen::Vector3d::Zero();  // radians, body-fixed x-y-z
-  std::string quadrant;
-  bool active = true;
-  // Its shape's numbers as written: "radius", "length", "dimensions", ...
-  std::map<std::string, std::vector<double>> shape;
-};
-
-// A muscle's use of a wrap object (GeometryPath PathWrapSet).
-struct OsimPathWrap {
-  int muscle = -1;
-  std::string wrap_object;
-  std::string method;
-  int range_begin = -1;  // OpenSim's 1-based path point range; -1 -1 for the whole path
-  int range_end = -1;
-};
-
 struct OsimImport {
   LoadedModel loaded;  // dialect is Dialect::Simm (what the model would be saved as)
   int version = 0;     // OpenSimDocument Version (20303, 30000, 40000, ...)
-  std::vector<OsimWrapObject> wrap_objects;
-  std::vector<OsimPathWrap> path_wraps;
 };
 
 // Throws ParseError (file:line) for malformed XML and for what cannot be imported.

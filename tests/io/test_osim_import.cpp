@@ -412,8 +412,10 @@ void expect_complete(const std::string& file) {
   EXPECT_EQ(markers, count_elements(model, "MarkerSet/objects/Marker"));
 
   int wraps = count_elements(model, ".//WrapObjectSet/objects/*");
-  EXPECT_EQ(static_cast<int>(imported.wrap_objects.size()), wraps);
-  EXPECT_EQ(imported.path_wraps.size(), model.select_nodes(".//PathWrapSet/objects/*").size());
+  EXPECT_EQ(static_cast<int>(m.wrap_objects.size()), wraps);
+  std::size_t path_wraps = 0;
+  for (const Muscle& muscle : m.muscles) path_wraps += muscle.wraps.size();
+  EXPECT_EQ(path_wraps, model.select_nodes(".//PathWrapSet/objects/*").size());
 
   // The walk from ground reaches every segment.
   EXPECT_NO_THROW(State state(m));
@@ -474,17 +476,34 @@ TEST(OsimImport, Arm26HasEveryBodyJointCoordinateAndMuscleAndItsWrapObjects) {
   SKIP_WITHOUT_OSIM_DATA();
   expect_complete("arm26.osim");
   const OsimImport imported = import_osim(osim_dir() + "/arm26.osim");
-  ASSERT_EQ(imported.wrap_objects.size(), 4u);
-  const OsimWrapObject& tri = imported.wrap_objects[3];
-  EXPECT_EQ(tri.name, "TRI");
-  EXPECT_EQ(tri.type, "WrapCylinder");
-  EXPECT_EQ(imported.loaded.model.segments[tri.segment].name, "r_humerus");
-  EXPECT_EQ(tri.shape.at("radius"), std::vector<double>{0.016});
-  int wrap_warnings = 0;
+  const Model& wrapped = imported.loaded.model;
+  ASSERT_EQ(wrapped.wrap_objects.size(), 4u);
+  const int tri_index = wrapped.find_wrap_object("TRI");
+  ASSERT_GE(tri_index, 0);
+  const WrapObject& tri = wrapped.wrap_objects[tri_index];
+  EXPECT_EQ(tri.shape, WrapShape::Cylinder);
+  EXPECT_EQ(wrapped.segments[tri.segment].name, "r_humerus");
+  EXPECT_EQ(tri.radius, 0.016);
+  EXPECT_EQ(tri.length, 0.05);
+  EXPECT_FALSE(tri.quadrant.constrained());
+  const WrapObject& hh = wrapped.wrap_objects[wrapped.find_wrap_object("TRIlonghh")];
+  EXPECT_EQ(hh.shape, WrapShape::Ellipsoid);
+  EXPECT_EQ(hh.dimensions, Eigen::Vector3d(0.035, 0.02, 0.02));
+  EXPECT_EQ(hh.quadrant, (WrapQuadrant{2, +1}));
+  // TRIlong wraps over TRI, TRIlonghh and TRIlongglen, in that order; BIClong over
+  // BIClonghh between its second and third points.
+  const Muscle& trilong = wrapped.muscles[wrapped.find_muscle("TRIlong")];
+  ASSERT_EQ(trilong.wraps.size(), 3u);
+  EXPECT_EQ(trilong.wraps[0].object, tri_index);
+  EXPECT_EQ(trilong.wraps[2].object, wrapped.find_wrap_object("TRIlongglen"));
+  const Muscle& biclong = wrapped.muscles[wrapped.find_muscle("BIClong")];
+  ASSERT_EQ(biclong.wraps.size(), 1u);
+  EXPECT_EQ(biclong.wraps[0].first, 2);
+  EXPECT_EQ(biclong.wraps[0].last, 3);
+  EXPECT_EQ(biclong.wraps[0].method, WrapMethod::Hybrid);
   for (const std::string& w : imported.loaded.warnings) {
-    if (w.find("not yet used") != std::string::npos) ++wrap_warnings;
+    EXPECT_EQ(w.find("not yet used"), std::string::npos) << w;
   }
-  EXPECT_GE(wrap_warnings, 4);
   // Markers on their bodies.
   const Model& m = imported.loaded.model;
   const Segment& base = m.segments[m.find_segment("base")];
