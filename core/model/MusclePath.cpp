@@ -1,5 +1,9 @@
 #include "reconsim/model/MusclePath.h"
 
+#include <algorithm>
+
+#include "reconsim/model/wrap/WrappedPath.h"
+
 namespace reconsim {
 
 bool is_point_active(const PathPoint& point, const State& state) {
@@ -30,6 +34,11 @@ Eigen::Vector3d point_in_root(const Model& model, const PathPoint& point, const 
 }
 
 double muscle_tendon_length(const Model& model, int muscle, const State& state) {
+  if (!model.muscles[muscle].wraps.empty()) {
+    wrap::WrappedPath path;
+    wrap::solve_wrapped_path(model, muscle, state, path);
+    return wrap::wrapped_path_length(path);
+  }
   double length = 0.0;
   bool have_previous = false;
   Eigen::Vector3d previous = Eigen::Vector3d::Zero();
@@ -124,9 +133,127 @@ struct LineEnds {
   }
 };
 
+
+// The coordinates that can change a wrapped path's length: those of the joints
+// between its first node's segment and every other node's (a wrap's tangent points
+// move with its object's segment), and those that move its moving points. The
+// others leave every node fixed relative to the first, so their moment arms are
+// exactly zero.
+std::uint64_t wrapped_path_coordinates(const Model& model, const Muscle& muscle,
+                                       const wrap::WrappedPath& path, const State& state) {
+  if (state.joints_to_root.empty() || state.q.size() > 64) return ~std::uint64_t{0};
+  std::uint64_t coordinates = 0;
+  const int reference = path.nodes[0].segment;
+  for (int i = 1; i < path.node_count; ++i) {
+    coordinates |= state.coordinates_between(reference, path.nodes[i].segment);
+  }
+  for (int i = 0; i < path.node_count; ++i) {
+    if (path.nodes[i].point < 0) continue;
+    for (const auto& motion : muscle.points[path.nodes[i].point].moving) {
+      if (motion) coordinates |= std::uint64_t{1} << motion->coordinate;
+    }
+  }
+  (void)model;
+  return coordinates;
+}
+
+// dL/dq_c of a wrapped path, exactly: each node's velocity per unit rate of c (a
+// path point's from its segment's twist and its own motion; a tangent point's from
+// its wrap frame's twist plus the shape's derivatives applied to its two end
+// points' velocities relative to that frame), then the straight lines' rates and
+// the arcs'. Where wraps meet, a tangent point's velocity depends on another's:
+// the same Gauss-Seidel order as the path's, repeated until it settles.
+double wrapped_path_rate(const Model& model, const Muscle& muscle, const wrap::WrappedPath& path,
+                         int c, const State& state) {
+  Eigen::Vector3d velocity[wrap::kMaxPathNodes];
+  int first_node[wrap::kMaxPathWraps];
+  int on_count = 0;
+  for (int w = 0; w < path.wrap_count; ++w) first_node[w] = -1;
+  for (int i = 0; i < path.node_count; ++i) {
+    const wrap::PathNode& node = path.nodes[i];
+    velocity[i] = state.twist(node.segment, c).velocity_of(node.x);
+    if (node.point >= 0) {
+      const PathPoint& point = muscle.points[node.point];
+      if (point.is_moving()) velocity[i] += own_velocity(model, point, c, state);
+    } else if (!node.second) {
+      first_node[node.wrap] = i;
+      ++on_count;
+    }
+  }
+  double arc_rate[wrap::kMaxPathWraps] = {};
+  const int sweeps = on_count <= 1 ? 1 : 100;
+  for (int sweep = 0; sweep < sweeps; ++sweep) {
+    double change = 0.0;
+    for (int w = 0; w < path.wrap_count; ++w) {
+      const int i = first_node[w];
+      if (i < 0) continue;
+      const wrap::PathWrap& pw = path.wraps[w];
+      const Twist& frame = state.twist(pw.segment, c);
+      const Eigen::Matrix3d to_wrap = pw.rotation.transpose();
+      const wrap::PathNode& a = path.nodes[i - 1];
+      const wrap::PathNode& b = path.nodes[i + 2];
+      Eigen::Matrix<double, 6, 1> ends;
+      ends.head<3>() = to_wrap * (velocity[i - 1] - frame.velocity_of(a.x));
+      ends.tail<3>() = to_wrap * (velocity[i + 2] - frame.velocity_of(b.x));
+      const Eigen::Vector3d v1 =
+          frame.velocity_of(path.nodes[i].x) + pw.rotation * (pw.solution.dr1 * ends);
+      const Eigen::Vector3d v2 =
+          frame.velocity_of(path.nodes[i + 1].x) + pw.rotation * (pw.solution.dr2 * ends);
+      if (sweeps > 1) {
+        change = std::max({change, (v1 - velocity[i]).cwiseAbs().maxCoeff(),
+                           (v2 - velocity[i + 1]).cwiseAbs().maxCoeff()});
+      }
+      velocity[i] = v1;
+      velocity[i + 1] = v2;
+      arc_rate[w] = (pw.solution.darc * ends)(0, 0);
+    }
+    if (sweep > 0 && change < 1e-15) break;
+  }
+  double rate = 0.0;
+  for (int i = 0; i + 1 < path.node_count; ++i) {
+    if (path.joined_by_arc(i)) {
+      rate += arc_rate[path.nodes[i].wrap];
+      continue;
+    }
+    const Eigen::Vector3d line = path.nodes[i + 1].x - path.nodes[i].x;
+    const double length = line.norm();
+    if (length > 0) rate += line.dot(velocity[i + 1] - velocity[i]) / length;
+  }
+  return rate;
+}
+
+// The wrapped path's length and, for the coordinates in `wanted` (bit c), its
+// moment arms into out[c]; false (and nothing written) when no wrap touches, so
+// that the caller takes the straight path's faster route.
+bool wrapped_length_and_moment_arms(const Model& model, int muscle, const State& state,
+                                    std::uint64_t wanted, int only, double& length,
+                                    double* out) {
+  const Muscle& m = model.muscles[muscle];
+  wrap::WrappedPath path;
+  wrap::solve_wrapped_path(model, muscle, state, path);
+  if (!path.any_on()) return false;
+  length = wrap::wrapped_path_length(path);
+  const int n = static_cast<int>(state.q.size());
+  const std::uint64_t crossed = wrapped_path_coordinates(model, m, path, state);
+  for (int c = 0; c < n; ++c) {
+    if (only >= 0 && c != only) continue;
+    const bool in = c < 64 ? ((crossed >> c) & 1) != 0 : crossed == ~std::uint64_t{0};
+    const bool asked = only >= 0 || (c < 64 ? ((wanted >> c) & 1) != 0 : true);
+    if (!asked) continue;
+    out[only >= 0 ? 0 : c] = in ? -wrapped_path_rate(model, m, path, c, state) : 0.0;
+  }
+  return true;
+}
+
 }  // namespace
 
 double moment_arm(const Model& model, int muscle, int coordinate, const State& state) {
+  if (!model.muscles[muscle].wraps.empty()) {
+    double length = 0.0, arm = 0.0;
+    if (wrapped_length_and_moment_arms(model, muscle, state, 0, coordinate, length, &arm)) {
+      return arm;
+    }
+  }
   double rate = 0.0;  // dL/dq
   for_each_line(model, muscle, state,
                 [&](const Eigen::Vector3d& u, const Eigen::Vector3d& a, int sa,
@@ -147,6 +274,10 @@ double length_and_moment_arms(const Model& model, int muscle, const State& state
   const int n = static_cast<int>(state.q.size());
   for (int c = 0; c < n; ++c) out[c] = 0.0;
   double total = 0.0;
+  if (!model.muscles[muscle].wraps.empty() &&
+      wrapped_length_and_moment_arms(model, muscle, state, ~std::uint64_t{0}, -1, total, out)) {
+    return total;
+  }
   for_each_line(
       model, muscle, state,
       [&](const Eigen::Vector3d& u, const Eigen::Vector3d& a, int sa, const Eigen::Vector3d& b,
