@@ -1,6 +1,7 @@
 #include "reconsim/model/MusclePath.h"
 
 #include <algorithm>
+#include <optional>
 
 #include "reconsim/model/wrap/WrappedPath.h"
 
@@ -35,8 +36,9 @@ Eigen::Vector3d point_in_root(const Model& model, const PathPoint& point, const 
 
 double muscle_tendon_length(const Model& model, int muscle, const State& state) {
   if (!model.muscles[muscle].wraps.empty()) {
-    wrap::WrappedPath path;
-    wrap::solve_wrapped_path(model, muscle, state, path);
+    // One per thread, reused: a WrappedPath is a few kilobytes that need no clearing.
+    static thread_local wrap::WrappedPath path;
+    wrap::solve_wrapped_path(model, muscle, state, path, false);
     return wrap::wrapped_path_length(path);
   }
   double length = 0.0;
@@ -222,6 +224,72 @@ double wrapped_path_rate(const Model& model, const Muscle& muscle, const wrap::W
   return rate;
 }
 
+// One touching wrap (the common case) the cheap way: its length L_w(A, B) between
+// its two end points A and B (path points) has the gradient g_A, g_B (root frame,
+// from the shape's exact derivatives), so that per coordinate its rate is
+// g_A . (v_A - v_frame(A)) + g_B . (v_B - v_frame(B)), the frame being the wrap
+// object's segment, written with the cross products made once (as LineEnds).
+struct SingleWrapRates {
+  int a = -1, b = -1;  // the end nodes
+  int segment_a = -1, segment_b = -1, segment_wrap = -1;
+  Eigen::Vector3d ga, gb, a_cross_ga, b_cross_gb;
+  SingleWrapRates(const wrap::WrappedPath& path, int first_tangent) {
+    const wrap::PathWrap& w = path.wraps[path.nodes[first_tangent].wrap];
+    const wrap::WrapSolution& s = w.solution;
+    Eigen::Vector3d u1 = w.p1 - s.r1, u2 = s.r2 - w.p2;
+    const double n1 = u1.norm(), n2 = u2.norm();
+    u1 = n1 > 0 ? Eigen::Vector3d(u1 / n1) : Eigen::Vector3d::Zero();
+    u2 = n2 > 0 ? Eigen::Vector3d(u2 / n2) : Eigen::Vector3d::Zero();
+    Eigen::Matrix<double, 1, 6> g = -u1.transpose() * s.dr1 + u2.transpose() * s.dr2 + s.darc;
+    g.head<3>() += u1.transpose();
+    g.tail<3>() -= u2.transpose();
+    ga = w.rotation * g.head<3>().transpose();
+    gb = w.rotation * g.tail<3>().transpose();
+    a = first_tangent - 1;
+    b = first_tangent + 2;
+    segment_a = path.nodes[a].segment;
+    segment_b = path.nodes[b].segment;
+    segment_wrap = w.segment;
+    a_cross_ga = path.nodes[a].x.cross(ga);
+    b_cross_gb = path.nodes[b].x.cross(gb);
+  }
+  double rate(const Twist& ta, const Twist& tb, const Twist& tw) const {
+    return ta.angular.dot(a_cross_ga) + ta.linear.dot(ga) + tb.angular.dot(b_cross_gb) +
+           tb.linear.dot(gb) - tw.angular.dot(a_cross_ga + b_cross_gb) -
+           tw.linear.dot(ga + gb);
+  }
+};
+
+// The length's rate for a path with one touching wrap: the straight lines between
+// path points as the straight path has them, and the wrap's term.
+double single_wrap_rate(const Model& model, const Muscle& muscle, const wrap::WrappedPath& path,
+                        const SingleWrapRates& wrap, int c, const State& state) {
+  double rate = 0.0;
+  for (int i = 0; i + 1 < path.node_count; ++i) {
+    const wrap::PathNode& na = path.nodes[i];
+    const wrap::PathNode& nb = path.nodes[i + 1];
+    if (na.point < 0 || nb.point < 0) continue;  // the wrap's own lines are in its term
+    const Eigen::Vector3d line = nb.x - na.x;
+    const double length = line.norm();
+    if (!(length > 0)) continue;
+    const Eigen::Vector3d u = line / length;
+    const PathPoint& pa = muscle.points[na.point];
+    const PathPoint& pb = muscle.points[nb.point];
+    if (pa.is_moving() || pb.is_moving()) rate += moving_ends_rate(model, u, pa, pb, c, state);
+    if (na.segment == nb.segment) continue;
+    if (!((state.coordinates_between(na.segment, nb.segment) >> c) & 1)) continue;
+    rate += LineEnds(u, na.x, nb.x).lengthening_rate(state.twist(na.segment, c),
+                                                      state.twist(nb.segment, c));
+  }
+  const PathPoint& pa = muscle.points[path.nodes[wrap.a].point];
+  const PathPoint& pb = muscle.points[path.nodes[wrap.b].point];
+  if (pa.is_moving()) rate += wrap.ga.dot(own_velocity(model, pa, c, state));
+  if (pb.is_moving()) rate += wrap.gb.dot(own_velocity(model, pb, c, state));
+  rate += wrap.rate(state.twist(wrap.segment_a, c), state.twist(wrap.segment_b, c),
+                    state.twist(wrap.segment_wrap, c));
+  return rate;
+}
+
 // The wrapped path's length and, for the coordinates in `wanted` (bit c), its
 // moment arms into out[c]; false (and nothing written) when no wrap touches, so
 // that the caller takes the straight path's faster route.
@@ -229,18 +297,31 @@ bool wrapped_length_and_moment_arms(const Model& model, int muscle, const State&
                                     std::uint64_t wanted, int only, double& length,
                                     double* out) {
   const Muscle& m = model.muscles[muscle];
-  wrap::WrappedPath path;
+  static thread_local wrap::WrappedPath path;  // reused, as in muscle_tendon_length
   wrap::solve_wrapped_path(model, muscle, state, path);
   if (!path.any_on()) return false;
   length = wrap::wrapped_path_length(path);
   const int n = static_cast<int>(state.q.size());
   const std::uint64_t crossed = wrapped_path_coordinates(model, m, path, state);
+  int touching = 0, first_tangent = -1;
+  for (int i = 0; i < path.node_count; ++i) {
+    if (path.nodes[i].point >= 0 || path.nodes[i].second) continue;
+    ++touching;
+    first_tangent = i;
+  }
+  std::optional<SingleWrapRates> single;
+  if (touching == 1) single.emplace(path, first_tangent);
   for (int c = 0; c < n; ++c) {
     if (only >= 0 && c != only) continue;
     const bool in = c < 64 ? ((crossed >> c) & 1) != 0 : crossed == ~std::uint64_t{0};
     const bool asked = only >= 0 || (c < 64 ? ((wanted >> c) & 1) != 0 : true);
     if (!asked) continue;
-    out[only >= 0 ? 0 : c] = in ? -wrapped_path_rate(model, m, path, c, state) : 0.0;
+    double rate = 0.0;
+    if (in) {
+      rate = single ? single_wrap_rate(model, m, path, *single, c, state)
+                    : wrapped_path_rate(model, m, path, c, state);
+    }
+    out[only >= 0 ? 0 : c] = -rate;
   }
   return true;
 }

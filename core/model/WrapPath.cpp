@@ -20,6 +20,29 @@ namespace {
 constexpr double kConverged = 1e-13;
 constexpr int kMaxPasses = 50;
 
+// A wrap object's rotation in its segment, kept per thread while its angles stay
+// the same: three sines and cosines per wrap and pose are a tenth of a wrapped
+// muscle's time. Grows once to the model's object count; nothing is allocated after.
+const Eigen::Matrix3d& cached_rotation(const Model& model, int object) {
+  struct Entry {
+    const Model* model = nullptr;
+    Eigen::Vector3d angles = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  };
+  static thread_local std::vector<Entry> cache;
+  if (cache.size() <= static_cast<std::size_t>(object)) {
+    cache.resize(std::max<std::size_t>(model.wrap_objects.size(), object + 1));
+  }
+  Entry& e = cache[object];
+  const Eigen::Vector3d& angles = model.wrap_objects[object].xyz_body_rotation;
+  if (e.model != &model || e.angles != angles) {
+    e.model = &model;
+    e.angles = angles;
+    e.rotation = wrap_rotation(model.wrap_objects[object]);
+  }
+  return e.rotation;
+}
+
 void remove_entry(WrappedPath& path, int at) {
   for (int i = at; i + 1 < path.entry_count; ++i) path.entries[i] = path.entries[i + 1];
   --path.entry_count;
@@ -42,7 +65,8 @@ Eigen::Vector3d entry_point(const WrappedPath& path, const Eigen::Vector3d* poin
 
 }  // namespace
 
-void solve_wrapped_path(const Model& model, int muscle, const State& state, WrappedPath& path) {
+void solve_wrapped_path(const Model& model, int muscle, const State& state, WrappedPath& path,
+                        bool derivatives) {
   const Muscle& m = model.muscles[muscle];
   const int n = static_cast<int>(m.wraps.size());
   const int point_count = static_cast<int>(m.points.size());
@@ -68,7 +92,7 @@ void solve_wrapped_path(const Model& model, int muscle, const State& state, Wrap
     const WrapObject& object = model.wrap_objects[pw.object];
     pw.segment = object.segment;
     const RigidTransform& frame = state.segment_to_root[object.segment];
-    pw.rotation = frame.rotation * wrap_rotation(object);
+    pw.rotation = frame.rotation * cached_rotation(model, pw.object);
     pw.origin = frame.apply(object.translation);
   }
   // OpenSim uses its construction as it is on a path with one wrap, and the adjusted
@@ -118,7 +142,7 @@ void solve_wrapped_path(const Model& model, int muscle, const State& state, Wrap
           const Eigen::Vector3d a = to_wrap * (entry_point(path, point_x, e, true) - pw.origin);
           const Eigen::Vector3d b =
               to_wrap * (entry_point(path, point_x, e + 1, false) - pw.origin);
-          const WrapSolution s = wrap_segment(object, mw.method, a, b, tangents);
+          const WrapSolution s = wrap_segment_value(object, mw.method, a, b, tangents);
           if (s.code == WrapCode::Mandatory) {
             best = e;
             chosen = s, chosen_p1 = a, chosen_p2 = b;
@@ -151,6 +175,16 @@ void solve_wrapped_path(const Model& model, int muscle, const State& state, Wrap
     if (n > 1 && pass > 0 && !changed && moved < kConverged) {
       path.converged = true;
       break;
+    }
+  }
+
+  // The derivatives only of what touches in the end (the same inputs give the same
+  // values, bit for bit).
+  for (int w = 0; derivatives && w < n; ++w) {
+    PathWrap& pw = path.wraps[w];
+    const WrapObject& object = model.wrap_objects[pw.object];
+    if (pw.on && object.shape == WrapShape::Cylinder) {
+      pw.solution = wrap_segment(object, m.wraps[w].method, pw.p1, pw.p2, tangents);
     }
   }
 
@@ -192,7 +226,7 @@ std::vector<WrapContact> wrap_contacts(const Model& model, int muscle, const Sta
   std::vector<WrapContact> out;
   if (model.muscles[muscle].wraps.empty()) return out;
   wrap::WrappedPath path;
-  wrap::solve_wrapped_path(model, muscle, state, path);
+  wrap::solve_wrapped_path(model, muscle, state, path, false);
   int after = -1;
   for (int e = 0; e < path.entry_count; ++e) {
     const int entry = path.entries[e];
@@ -224,7 +258,7 @@ void muscle_path_polyline(const Model& model, int muscle, const State& state,
     return;
   }
   wrap::WrappedPath path;
-  wrap::solve_wrapped_path(model, muscle, state, path);
+  wrap::solve_wrapped_path(model, muscle, state, path, false);
   if (!(spacing > 0)) spacing = 0.002;
   std::vector<Eigen::Vector3d> arc;
   for (int i = 0; i < path.node_count; ++i) {

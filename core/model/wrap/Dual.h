@@ -44,9 +44,12 @@ struct Dual {
     v *= o.v;
     return *this;
   }
+  // The value is computed exactly as on doubles (v / o.v, not v * (1 / o.v)), so that
+  // a dual run takes the same branches and gives the same values bit for bit; the
+  // partials multiply by the reciprocal (one division, not N).
   Dual& operator/=(const Dual& o) {
+    v /= o.v;
     const double inv = 1.0 / o.v;
-    v *= inv;
     for (int i = 0; i < N; ++i) d[i] = (d[i] - v * o.d[i]) * inv;
     return *this;
   }
@@ -66,7 +69,12 @@ template <int N> Dual<N> operator*(Dual<N> a, double b) {
   return a;
 }
 template <int N> Dual<N> operator*(double b, Dual<N> a) { return a * b; }
-template <int N> Dual<N> operator/(Dual<N> a, double b) { return a * (1.0 / b); }
+template <int N> Dual<N> operator/(Dual<N> a, double b) {
+  a.v /= b;
+  const double inv = 1.0 / b;
+  for (int i = 0; i < N; ++i) a.d[i] *= inv;
+  return a;
+}
 template <int N> Dual<N> operator/(double b, const Dual<N>& a) { return Dual<N>(b) / a; }
 
 // Branch decisions are taken on the values only.

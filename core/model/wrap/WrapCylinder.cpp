@@ -5,6 +5,7 @@
 // 6-partial duals, which give the exact derivatives of r1, r2 and the arc.
 #include <cmath>
 
+#include "reconsim/model/wrap/ArcPoints.h"
 #include "reconsim/model/wrap/Dual.h"
 #include "reconsim/model/wrap/WrapShapes.h"
 
@@ -21,6 +22,11 @@ constexpr double kHelixStep = 0.002;
 
 // OpenSim's DSIGN: zero counts as positive.
 int sign_of(double v) { return v >= 0 ? 1 : -1; }
+
+template <class T>
+V3<double> value(const V3<T>& a) {
+  return {value_of(a.x), value_of(a.y), value_of(a.z)};
+}
 
 template <class T>
 struct CylinderPath {
@@ -110,8 +116,9 @@ CylinderPath<T> cylinder_path(const V3<T>& p1, const V3<T>& p2, double radius, d
         return out;
       }
     }
-    const double alpha = value_of(angle_between(r1a - a1, r2b - a2));
-    const double beta = value_of(angle_between(r1b - a1, r2a - a2));
+    // Decisions only: on the values, whatever T is.
+    const double alpha = angle_between(value(r1a - a1), value(r2b - a2));
+    const double beta = angle_between(value(r1b - a1), value(r2a - a2));
     const bool A = sign_of(value_of(r1a[axis])) == sign;
     const bool B = sign_of(value_of(r1b[axis])) == sign;
     const bool Ra = sign_of(value_of(r2a[axis])) == sign;
@@ -172,7 +179,7 @@ CylinderPath<T> cylinder_path(const V3<T>& p1, const V3<T>& p2, double radius, d
     const V3<T> vert1 = unit_or_zero(V3<T>(-n.y, n.x, T(0.0)));  // z x n
     const V3<T> vert2 = unit_or_zero(V3<T>(n.y, -n.x, T(0.0)));  // n x z
     const V3<T> apex1 = x + vert1 * radius, apex2 = x + vert2 * radius;
-    const bool nearer1 = value_of((m - apex1).squared_norm()) < value_of((m - apex2).squared_norm());
+    const bool nearer1 = value(m - apex1).squared_norm() < value(m - apex2).squared_norm();
     const V3<T>& apex = (nearer1 != far_side) ? apex1 : apex2;
     const V3<T> e1 = unit_or_zero(p1 - apex), e2 = unit_or_zero(p2 - apex);
     const V3<T> normal = unit_or_zero(e1.cross(e2));
@@ -224,6 +231,21 @@ CylinderPath<T> cylinder_path(const V3<T>& p1, const V3<T>& p2, double radius, d
 V3<double> v3(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
 
 }  // namespace
+
+WrapSolution cylinder_value(const WrapObject& object, const Eigen::Vector3d& p1,
+                            const Eigen::Vector3d& p2, CylinderTangents tangents) {
+  WrapSolution solution;
+  const CylinderPath<double> path =
+      cylinder_path(v3(p1), v3(p2), object.radius, object.length, object.quadrant, tangents);
+  solution.code = path.code;
+  if (!solution.wraps()) return solution;
+  solution.r1 = Eigen::Vector3d(path.r1.x, path.r1.y, path.r1.z);
+  solution.r2 = Eigen::Vector3d(path.r2.x, path.r2.y, path.r2.z);
+  solution.arc = path.arc;
+  solution.stationary = path.geodesic;
+  solution.far_side = path.long_wrap;
+  return solution;
+}
 
 WrapSolution wrap_cylinder(const WrapObject& object, const Eigen::Vector3d& p1,
                            const Eigen::Vector3d& p2, CylinderTangents tangents) {

@@ -19,6 +19,13 @@ WrapSolution wrap_segment(const WrapObject& object, WrapMethod method, const Eig
   return {};
 }
 
+WrapSolution wrap_segment_value(const WrapObject& object, WrapMethod method,
+                                const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
+                                CylinderTangents tangents) {
+  if (object.shape == WrapShape::Cylinder) return cylinder_value(object, p1, p2, tangents);
+  return wrap_segment(object, method, p1, p2, tangents);
+}
+
 void wrap_arc_points(const WrapObject& object, WrapMethod, const Eigen::Vector3d&,
                      const Eigen::Vector3d&, const WrapSolution& solution, int count,
                      Eigen::Vector3d* out) {

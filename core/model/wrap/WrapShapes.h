@@ -64,6 +64,12 @@ WrapSolution wrap_torus(const WrapObject& object, const Eigen::Vector3d& p1,
                         const Eigen::Vector3d& p2, CylinderTangents tangents);
 WrapSolution wrap_segment(const WrapObject& object, WrapMethod method, const Eigen::Vector3d& p1,
                           const Eigen::Vector3d& p2, CylinderTangents tangents);
+// The same where only the tangent points and the arc are wanted (an iteration's
+// intermediate steps): dr1, dr2 and darc may be left zero, which spares the cylinder
+// its derivative pass. The values are those of wrap_segment, bit for bit.
+WrapSolution wrap_segment_value(const WrapObject& object, WrapMethod method,
+                                const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
+                                CylinderTangents tangents);
 
 // Points along a solution's arc for drawing, r1 first and r2 last (count >= 2), in
 // the wrap frame, on the surface: the helix, great circle, or plane section.

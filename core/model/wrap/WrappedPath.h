@@ -66,9 +66,11 @@ struct WrappedPath {
   }
 };
 
-// Applies the muscle's wraps at the state's pose (after update_kinematics()).
-// Throws std::length_error for a muscle with more points or wraps than fit.
-void solve_wrapped_path(const Model& model, int muscle, const State& state, WrappedPath& path);
+// Applies the muscle's wraps at the state's pose (after update_kinematics()). With
+// `derivatives` false the touching wraps' dr1, dr2 and darc are left zero (a length
+// needs none). Throws std::length_error for a muscle with more points or wraps than fit.
+void solve_wrapped_path(const Model& model, int muscle, const State& state, WrappedPath& path,
+                        bool derivatives = true);
 
 // The path's length: straight lines between consecutive nodes, arcs between a
 // wrap's tangent points.
