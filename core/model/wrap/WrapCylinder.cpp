@@ -177,7 +177,7 @@ CylinderPath<T> cylinder_path(const V3<T>& p1, const V3<T>& p2, double radius, d
     const V3<T> l1 = unit_or_zero(p1 - x), l2 = unit_or_zero(p2 - x);
     const V3<T> n = unit_or_zero(l1.cross(l2));
     const V3<T> vert1 = unit_or_zero(V3<T>(-n.y, n.x, T(0.0)));  // z x n
-    const V3<T> vert2 = unit_or_zero(V3<T>(n.y, -n.x, T(0.0)));  // n x z
+    const V3<T> vert2 = -vert1;                                   // n x z, exactly
     const V3<T> apex1 = x + vert1 * radius, apex2 = x + vert2 * radius;
     const bool nearer1 = value(m - apex1).squared_norm() < value(m - apex2).squared_norm();
     const V3<T>& apex = (nearer1 != far_side) ? apex1 : apex2;
@@ -247,19 +247,18 @@ WrapSolution cylinder_value(const WrapObject& object, const Eigen::Vector3d& p1,
   return solution;
 }
 
+// Straight to the duals: their early answers (inside, no crossing) cost as little as
+// the doubles', and a path asks for derivatives only of segments that wrap.
 WrapSolution wrap_cylinder(const WrapObject& object, const Eigen::Vector3d& p1,
                            const Eigen::Vector3d& p2, CylinderTangents tangents) {
   WrapSolution solution;
-  const CylinderPath<double> plain =
-      cylinder_path(v3(p1), v3(p2), object.radius, object.length, object.quadrant, tangents);
-  solution.code = plain.code;
-  if (!solution.wraps()) return solution;
-
   using D = Dual<6>;
   const V3<D> q1(D::variable(p1.x(), 0), D::variable(p1.y(), 1), D::variable(p1.z(), 2));
   const V3<D> q2(D::variable(p2.x(), 3), D::variable(p2.y(), 4), D::variable(p2.z(), 5));
   const CylinderPath<D> path =
       cylinder_path(q1, q2, object.radius, object.length, object.quadrant, tangents);
+  solution.code = path.code;
+  if (!solution.wraps()) return solution;
   for (int i = 0; i < 3; ++i) {
     solution.r1[i] = path.r1[i].v;
     solution.r2[i] = path.r2[i].v;
