@@ -25,6 +25,7 @@
 #include "reconsim/io/ParseError.h"
 #include "reconsim/model/Kinematics.h"
 #include "reconsim/model/MusclePath.h"
+#include "reconsim/model/WrapPath.h"
 
 namespace reconsim {
 namespace {
@@ -541,6 +542,9 @@ void expect_lengths_match(const std::string& file, bool right_leg_only, int pose
     for (const pugi::xml_node& x : ref.muscles()) {
       const std::string name = x.attribute("name").as_string();
       if (right_leg_only && name.substr(name.size() - 2) != "_r") continue;
+      // This reference is the straight path: where a wrap touches, the path is
+      // checked against OpenSim's own values instead (tests/model/test_opensim_reference).
+      if (!wrap_contacts(m, m.find_muscle(name), state).empty()) continue;
       const double expected = ref.muscle_length(x, q);
       const double got = muscle_tendon_length(m, m.find_muscle(name), state);
       EXPECT_NEAR(got, expected, 1e-9) << name << " at pose " << pose;
