@@ -174,15 +174,16 @@ CylinderPath<T> cylinder_path(const V3<T>& p1, const V3<T>& p2, double radius, d
     const T t = d1 / (d1 + d2);
     const V3<T> m = p1 + u * t;
     const V3<T> x(T(0.0), T(0.0), m.z);
-    const V3<T> l1 = unit_or_zero(p1 - x), l2 = unit_or_zero(p2 - x);
-    const V3<T> n = unit_or_zero(l1.cross(l2));
+    // Normals of planes: only their directions matter, so the vectors they are
+    // crossed from need no normalising (OpenSim normalises them; the difference is
+    // rounding).
+    const V3<T> n = unit_or_zero((p1 - x).cross(p2 - x));
     const V3<T> vert1 = unit_or_zero(V3<T>(-n.y, n.x, T(0.0)));  // z x n
     const V3<T> vert2 = -vert1;                                   // n x z, exactly
     const V3<T> apex1 = x + vert1 * radius, apex2 = x + vert2 * radius;
     const bool nearer1 = value(m - apex1).squared_norm() < value(m - apex2).squared_norm();
     const V3<T>& apex = (nearer1 != far_side) ? apex1 : apex2;
-    const V3<T> e1 = unit_or_zero(p1 - apex), e2 = unit_or_zero(p2 - apex);
-    const V3<T> normal = unit_or_zero(e1.cross(e2));
+    const V3<T> normal = unit_or_zero((p1 - apex).cross(p2 - apex));
     const T d = -p1.dot(normal);
     V3<T> slid;
     const double z1 = value_of(p1.z), z2 = value_of(p2.z);
