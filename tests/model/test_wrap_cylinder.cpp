@@ -271,5 +271,40 @@ TEST(WrapCylinder, TheHelixPointsLieOnTheSurfaceAndTheirChordsApproachTheArc) {
   EXPECT_GT(checked, 30);
 }
 
+
+TEST(WrapCylinder, TheWrappedLengthJoinsTheStraightLineSmoothlyWhereTheLineTouches) {
+  // A line at distance delta from the axis, sliding towards touching (delta -> r):
+  // the wrap's extra length and the difference of its gradient from the straight
+  // line's both vanish, so the path's length is continuous with a continuous slope.
+  const WrapObject object = cylinder(0.02, 0.2);
+  for (CylinderTangents tangents : {CylinderTangents::Construction, CylinderTangents::Geodesic}) {
+    double previous_extra = 1.0, previous_slope_gap = 1.0;
+    for (double gap : {1e-3, 1e-4, 1e-5, 1e-6, 1e-7}) {
+      const double delta = 0.02 - gap;
+      const Eigen::Vector3d p1(-0.08, delta, -0.01), p2(0.07, delta, 0.015);
+      const WrapSolution s = wrap_cylinder(object, p1, p2, tangents);
+      ASSERT_EQ(s.code, WrapCode::Mandatory) << gap;
+      const double straight = (p2 - p1).norm();
+      const double extra = s.wrapped_length(p1, p2) - straight;
+      EXPECT_GE(extra, -1e-15);
+      EXPECT_LT(extra, previous_extra);
+      // The gradient of the wrapped length against the straight line's.
+      const Eigen::Vector3d u1 = (p1 - s.r1).normalized(), u2 = (s.r2 - p2).normalized();
+      Eigen::Matrix<double, 1, 6> grad;
+      grad << u1.transpose(), -u2.transpose();
+      grad += -u1.transpose() * s.dr1 + u2.transpose() * s.dr2 + s.darc;
+      const Eigen::Vector3d u = (p1 - p2).normalized();
+      Eigen::Matrix<double, 1, 6> line;
+      line << u.transpose(), -u.transpose();
+      const double slope_gap = (grad - line).cwiseAbs().maxCoeff();
+      EXPECT_LT(slope_gap, previous_slope_gap) << gap;
+      previous_extra = extra;
+      previous_slope_gap = slope_gap;
+    }
+    EXPECT_LT(previous_extra, 1e-9);
+    EXPECT_LT(previous_slope_gap, 1e-3);
+  }
+}
+
 }  // namespace
 }  // namespace reconsim::wrap
