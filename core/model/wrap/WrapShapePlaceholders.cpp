@@ -10,9 +10,6 @@ WrapSolution wrap_cylinder(const WrapObject&, const Eigen::Vector3d&, const Eige
                            CylinderTangents) {
   return {};
 }
-WrapSolution wrap_sphere(const WrapObject&, const Eigen::Vector3d&, const Eigen::Vector3d&) {
-  return {};
-}
 WrapSolution wrap_ellipsoid(const WrapObject&, WrapMethod, const Eigen::Vector3d&,
                             const Eigen::Vector3d&) {
   return {};
