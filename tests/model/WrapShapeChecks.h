@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <string>
 
@@ -15,7 +17,8 @@ namespace reconsim::test {
 using ShapeCall = std::function<wrap::WrapSolution(const Eigen::Vector3d&, const Eigen::Vector3d&)>;
 
 // Compares dr1, dr2 and darc of shape(p1, p2) with central differences of step h in
-// each of the six inputs, to `tolerance` (absolute, metres per metre). Fails when a
+// each of the six inputs, to `tolerance` (relative to the larger of 1 and the
+// difference quotient, which is metres per metre). Fails when a
 // stencil point changes the wrap's code, side or number of chords: the difference
 // would then straddle a step and say nothing about the derivative.
 inline void expect_derivatives_match(const ShapeCall& shape, const Eigen::Vector3d& p1,
@@ -39,11 +42,12 @@ inline void expect_derivatives_match(const ShapeCall& shape, const Eigen::Vector
     const Eigen::Vector3d fd1 = (plus.r1 - minus.r1) / (2 * h);
     const Eigen::Vector3d fd2 = (plus.r2 - minus.r2) / (2 * h);
     const double fda = (plus.arc - minus.arc) / (2 * h);
+    const auto tol = [&](double x) { return tolerance * std::max(1.0, std::abs(x)); };
     for (int i = 0; i < 3; ++i) {
-      EXPECT_NEAR(base.dr1(i, k), fd1[i], tolerance) << label << " dr1(" << i << "," << k << ")";
-      EXPECT_NEAR(base.dr2(i, k), fd2[i], tolerance) << label << " dr2(" << i << "," << k << ")";
+      EXPECT_NEAR(base.dr1(i, k), fd1[i], tol(fd1[i])) << label << " dr1(" << i << "," << k << ")";
+      EXPECT_NEAR(base.dr2(i, k), fd2[i], tol(fd2[i])) << label << " dr2(" << i << "," << k << ")";
     }
-    EXPECT_NEAR(base.darc(0, k), fda, tolerance) << label << " darc(" << k << ")";
+    EXPECT_NEAR(base.darc(0, k), fda, tol(fda)) << label << " darc(" << k << ")";
   }
 }
 

@@ -182,7 +182,7 @@ TEST(WrapSphere, DerivativesMatchFiniteDifferences) {
     const auto call = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
       return wrap::wrap_sphere(ball, a, b);
     };
-    test::expect_derivatives_match(call, c.p1, c.p2, 1e-7, 2e-7, "case " + std::to_string(i++));
+    test::expect_derivatives_match(call, c.p1, c.p2, 1e-7, 2e-8, "case " + std::to_string(i++));
   }
 }
 
