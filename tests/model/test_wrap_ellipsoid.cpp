@@ -61,7 +61,8 @@ std::string shared_file(const std::string& relative) {
   return test::shared_data_dir() + "/" + relative;
 }
 
-// OpenSim's BIClong lengths at the poses where BIClonghh is its only active wrap.
+// OpenSim's BIClong lengths at the poses where BIClonghh is its only active wrap, and
+// its moment arms (the slope of OpenSim's own length) through the shape's gradient.
 TEST(WrapEllipsoid, Arm26BicepsLongHeadMatchesOpenSim) {
   const std::string model_path = shared_file("opensim-models/arm26.osim");
   const std::string ref_path = shared_file("opensim-ref/arm26_public.json");
@@ -94,7 +95,7 @@ TEST(WrapEllipsoid, Arm26BicepsLongHeadMatchesOpenSim) {
   const Eigen::Matrix3d rotation = wrap::wrap_rotation(object);
 
   int compared = 0, inside = 0;
-  double worst = 0.0;
+  double worst = 0.0, worst_arm = 0.0;
   for (const auto& pose : ref["poses"]) {
     const auto& values = pose["muscles"]["BIClong"];
     const auto active = values["active_wraps"].get<std::vector<std::string>>();
@@ -129,12 +130,44 @@ TEST(WrapEllipsoid, Arm26BicepsLongHeadMatchesOpenSim) {
     EXPECT_NEAR(length, expected, 1e-5) << "pose " << pose["index"];
     worst = std::max(worst, std::abs(length - expected));
     expect_plane_tangents(object.dimensions, p1, p2, s);
+
+    // The moment arm -dL/dq with the wrap's part from the shape's exact gradient:
+    // L = (straight path) - |P1 - P2| + L_w(P1, P2), and only the points' motion
+    // (smooth kinematics) by central differences. Against OpenSim's slope of its own
+    // length (moment_arm_fd) to the 1e-4 m for an ellipsoid.
+    const Eigen::Matrix<double, 1, 6> grad = test::wrapped_length_gradient(s, p1, p2);
+    for (const auto& [name, expected_arm] : values["moment_arm_fd"].items()) {
+      const int c = model.find_coordinate(name);
+      const double h = 1e-6;
+      State moved = state;
+      double straight[2];
+      Eigen::Vector3d ends[2][2];
+      for (int side = 0; side < 2; ++side) {
+        moved.q[c] = state.q[c] + (side == 0 ? h : -h);
+        update_kinematics(model, moved);
+        std::vector<Eigen::Vector3d> at;
+        for (const PathPoint& p : m.points) at.push_back(point_in_root(model, p, moved));
+        double sum = 0.0;
+        for (size_t i = 0; i + 1 < at.size(); ++i) sum += (at[i + 1] - at[i]).norm();
+        const RigidTransform& b = moved.segment_to_root[object.segment];
+        for (int e = 0; e < 2; ++e)
+          ends[side][e] = rotation.transpose() * (b.inverse().apply(at[first + e]) - object.translation);
+        straight[side] = sum - (ends[side][1] - ends[side][0]).norm();
+      }
+      Eigen::Matrix<double, 6, 1> dp;
+      dp << (ends[0][0] - ends[1][0]) / (2 * h), (ends[0][1] - ends[1][1]) / (2 * h);
+      const double slope = (straight[0] - straight[1]) / (2 * h) + grad * dp;
+      EXPECT_NEAR(-slope, expected_arm.get<double>(), 1e-4) << "pose " << pose["index"] << " " << name;
+      worst_arm = std::max(worst_arm, std::abs(-slope - expected_arm.get<double>()));
+    }
     ++compared;
   }
   EXPECT_EQ(compared, 27);
   EXPECT_EQ(inside, 13);  // the others start inside the ellipsoid
-  std::printf("BIClong over BIClonghh: %d poses, largest |L - L_OpenSim| = %.3g m\n", compared,
-              worst);
+  std::printf(
+      "BIClong over BIClonghh: %d poses, largest |L - L_OpenSim| = %.3g m, largest |r - "
+      "r_OpenSim_fd| = %.3g m\n",
+      compared, worst, worst_arm);
 }
 
 // A ball-shaped ellipsoid: every method's plane holds the centre, so its section is
