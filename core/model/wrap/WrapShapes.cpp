@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include "reconsim/model/wrap/ArcPoints.h"
+#include "reconsim/model/wrap/ShapeArcs.h"
 
 namespace reconsim::wrap {
 
@@ -26,18 +27,17 @@ WrapSolution wrap_segment_value(const WrapObject& object, WrapMethod method,
   return wrap_segment(object, method, p1, p2, tangents);
 }
 
-void wrap_arc_points(const WrapObject& object, WrapMethod, const Eigen::Vector3d&,
-                     const Eigen::Vector3d&, const WrapSolution& solution, int count,
+void wrap_arc_points(const WrapObject& object, WrapMethod method, const Eigen::Vector3d& p1,
+                     const Eigen::Vector3d& p2, const WrapSolution& solution, int count,
                      Eigen::Vector3d* out) {
   if (count < 1) return;
-  if (object.shape == WrapShape::Cylinder) {
-    cylinder_arc_points(solution, count, out);
-    return;
-  }
-  // The other shapes draw their arc as the chord until their own points are given.
-  for (int i = 0; i < count; ++i) {
-    const double t = count > 1 ? double(i) / (count - 1) : 0.0;
-    out[i] = (1 - t) * solution.r1 + t * solution.r2;
+  switch (object.shape) {
+    case WrapShape::Cylinder: cylinder_arc_points(solution, count, out); return;
+    case WrapShape::Sphere: sphere_arc_points(object, p1, p2, solution, count, out); return;
+    case WrapShape::Ellipsoid:
+      ellipsoid_arc_points(object, method, p1, p2, solution, count, out);
+      return;
+    case WrapShape::Torus: torus_arc_points(object, p1, p2, solution, count, out); return;
   }
 }
 
