@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -11,6 +12,8 @@
 #include "reconsim/model/Wrap.h"
 
 namespace reconsim {
+
+class MuscleModel;  // reconsim/model/muscles/MuscleModel.h
 
 // A path point is active only while a coordinate lies inside [min, max] (SI units).
 struct CoordinateRange {
@@ -80,6 +83,11 @@ struct Muscle {
   std::vector<MuscleWrap> wraps;
   std::array<std::optional<double>, kMuscleParameterCount> parameters;
   std::array<std::optional<ScalarFunction>, kMuscleCurveCount> curves;
+  // The muscle's own model (an OpenSim class with curves and an equilibrium of its
+  // own, Millard 2012 or Thelen 2003), shared and never changed once built; none:
+  // the Hill model on `curves`. Its `curves` are then its curves sampled, for
+  // display and for formats that only hold curves.
+  std::shared_ptr<const MuscleModel> model;
   // Numbers the files carry that the model does not use, kept so that nothing is
   // lost (the 1990 default muscle's `tendon_stress@max_force`, `tendon_elastic_modulus`).
   std::vector<std::pair<std::string, double>> extra_parameters;

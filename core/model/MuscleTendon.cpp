@@ -36,6 +36,7 @@ MuscleTendonParameters MuscleTendonParameters::of(const Model& model, int muscle
   p.tendon_force_length = curve(MuscleCurve::TendonForceLength);
   p.active_force_length = curve(MuscleCurve::ActiveForceLength);
   p.passive_force_length = curve(MuscleCurve::PassiveForceLength);
+  p.model = own.model ? own.model.get() : inherited ? inherited->model.get() : nullptr;
   return p;
 }
 
@@ -310,6 +311,7 @@ class Solver {
 MuscleTendonEquilibrium solve_isometric(const MuscleTendonParameters& parameters,
                                         double muscle_tendon_length,
                                         EquilibriumGuess* guess) {
+  if (parameters.model) return parameters.model->solve_isometric(parameters, muscle_tendon_length);
   return Solver(parameters, muscle_tendon_length, guess).solve();
 }
 

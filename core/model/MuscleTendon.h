@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "reconsim/model/Model.h"
+#include "reconsim/model/muscles/MuscleModel.h"
 
 namespace reconsim {
 
@@ -20,6 +21,9 @@ struct MuscleTendonParameters {
   const ScalarFunction* tendon_force_length = nullptr;   // strain -> F/F0M; none: rigid
   const ScalarFunction* active_force_length = nullptr;   // lM/l0M -> F/F0M; none: 0
   const ScalarFunction* passive_force_length = nullptr;  // lM/l0M -> F/F0M; none: 0
+  // A model with curves and an equilibrium of its own (Millard 2012, Thelen 2003);
+  // none: the Hill model on the three curves above.
+  const MuscleModel* model = nullptr;
 
   static MuscleTendonParameters of(const Model& model, int muscle);
 };
@@ -37,6 +41,9 @@ struct MuscleTendonEquilibrium {
   double active_fiber_force = 0.0;       // a F0M fA(lM / l0M), along the fibers, N
   double passive_fiber_force = 0.0;      // F0M fP(lM / l0M), along the fibers, N
   bool slack = false;  // lMT is too short for the tendon to carry force
+  // A model's fibers held at their shortest, carrying no force (OpenSim's clamped
+  // fiber state); the tendon may still pull.
+  bool fiber_at_minimum = false;
   int iterations = 0;  // of the solver
 
   // The parts of the tendon force that the active and the passive fibers carry.
@@ -96,6 +103,8 @@ class EquilibriumGuess {
   std::array<std::uint16_t, kNodes> slack_pieces_[2]{};  // active, passive
 };
 
+// A muscle with a model (`parameters.model`) is that model's equilibrium; the rest
+// of this comment is the Hill model on the parameters' curves.
 // Solves FT = FM cos(alpha) with lMT = lT + lM cos(alpha) and lM sin(alpha) =
 // l0M sin(alpha0) (constant thickness). Newton steps on the curves' slopes, as the
 // dissertation does, kept inside a bracket that always holds the root, so the
