@@ -12,7 +12,7 @@ endforeach()
 
 # reconsim_model: the musculoskeletal model and its evaluation (C++17 + Eigen only).
 file(GLOB RECONSIM_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/model/wrap/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/model/wrap/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/model/muscles/*.cpp)
 add_library(reconsim_model ${RECONSIM_MODEL_SOURCES})
 target_include_directories(reconsim_model PUBLIC ${RECONSIM_CORE_INCLUDE_DIR})
 target_link_libraries(reconsim_model PUBLIC Eigen3::Eigen)

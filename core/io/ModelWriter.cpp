@@ -10,6 +10,7 @@
 #include "reconsim/io/JointFileReader.h"
 #include "reconsim/io/NumberFormat.h"
 #include "reconsim/model/Units.h"
+#include "reconsim/model/muscles/MuscleModel.h"
 
 namespace reconsim {
 
@@ -173,6 +174,12 @@ void write_muscle(std::ostream& out, const Model& model, const Muscle& muscle) {
   }
   for (const auto& [name, value] : muscle.extra_parameters) {
     out << name << " " << format_number(value) << "\n";
+  }
+  if (muscle.model) {
+    // SIMM's muscle is the Hill model on curves: a model of another kind is written
+    // as its curves sampled, and says so.
+    out << "/* " << muscle.name << " is a " << muscle.model->kind()
+        << " muscle; SIMM holds it as the Hill model on its curves, sampled */\n";
   }
   for (int c = 0; c < kMuscleCurveCount; ++c) {
     const auto curve = static_cast<MuscleCurve>(c);

@@ -12,6 +12,7 @@
 #include "reconsim/io/OsimMuscleCurves.h"
 #include "reconsim/io/OsimXml.h"
 #include "reconsim/io/ParseError.h"
+#include "reconsim/model/muscles/MuscleModel.h"
 
 namespace reconsim {
 
@@ -887,6 +888,26 @@ class Reader {
     muscle.parameter(p) = v;
   }
 
+  // The model of a muscle of class `type` (Millard2012EquilibriumMuscle,
+  // Thelen2003Muscle) from its properties; parameters it refuses are an error at
+  // the muscle, properties it does not have a warning.
+  std::shared_ptr<const MuscleModel> muscle_model(const pugi::xml_node& n, const std::string& name,
+                                                  const std::string& type,
+                                                  const MuscleModelProperties& properties) {
+    std::vector<std::string> ignored;
+    std::shared_ptr<const MuscleModel> model;
+    try {
+      model = make_muscle_model(type, properties, &ignored);
+    } catch (const std::invalid_argument& e) {
+      doc_.fail(n, "muscle " + name + ": " + e.what());
+    }
+    for (const std::string& property : ignored) {
+      doc_.warn(n, "muscle " + name + ": " + type + " has no property " + property +
+                       "; it is not used");
+    }
+    return model;
+  }
+
   void read_muscle(const pugi::xml_node& n) {
     Muscle muscle;
     muscle.name = n.attribute("name").as_string();
@@ -952,6 +973,13 @@ class Reader {
                          ": Thelen curve parameters out of range "
                          "(strains, shapes and Af must be > 0, Flen > 1)");
       }
+      MuscleModelProperties properties;
+      for (const char* name : {"FmaxTendonStrain", "FmaxMuscleStrain", "KshapeActive",
+                               "KshapePassive", "Af", "Flen", "fv_linear_extrap_threshold",
+                               "maximum_pennation_angle", "minimum_activation"}) {
+        if (n.child(name)) properties.emplace_back(name, doc_.child_number(n, name, 0.0));
+      }
+      muscle.model = muscle_model(n, muscle.name, type, properties);
       muscle.curve(MuscleCurve::ActiveForceLength) = osim::thelen_active_curve(p);
       muscle.curve(MuscleCurve::PassiveForceLength) = osim::thelen_passive_curve(p);
       muscle.curve(MuscleCurve::TendonForceLength) = osim::thelen_tendon_curve(p);
@@ -959,9 +987,28 @@ class Reader {
       known.insert(
           {"FmaxTendonStrain", "FmaxMuscleStrain", "KshapeActive", "KshapePassive", "Af", "Flen"});
     } else if (type == "Millard2012EquilibriumMuscle") {
-      doc_.warn(n, "muscle " + muscle.name +
-                       ": Millard2012EquilibriumMuscle's curves (quintic "
-                       "Bezier curves) are not sampled; the model's default curves are used");
+      // Its own properties, and those of its four curve objects as "Curve.property";
+      // an empty optional property stays unset (the curve derives it).
+      MuscleModelProperties properties;
+      for (const char* name : {"fiber_damping", "maximum_pennation_angle", "minimum_activation"}) {
+        if (n.child(name)) properties.emplace_back(name, doc_.child_number(n, name, 0.0));
+      }
+      if (n.child("ignore_tendon_compliance")) {
+        properties.emplace_back("ignore_tendon_compliance",
+                                doc_.child_flag(n, "ignore_tendon_compliance", false) ? 1.0 : 0.0);
+      }
+      for (const char* curve : {"ActiveForceLengthCurve", "ForceVelocityCurve",
+                                "FiberForceLengthCurve", "TendonForceLengthCurve"}) {
+        for (pugi::xml_node c : n.child(curve).children()) {
+          if (!is_element(c) || Document::text(c).empty()) continue;
+          properties.emplace_back(std::string(curve) + "." + c.name(),
+                                  doc_.child_number(n.child(curve), c.name(), 0.0));
+        }
+      }
+      muscle.model = muscle_model(n, muscle.name, type, properties);
+      for (int c = 0; c < kMuscleCurveCount; ++c) {
+        muscle.curves[c] = muscle.model->sampled_curve(static_cast<MuscleCurve>(c));
+      }
       known.insert({"ActiveForceLengthCurve", "ForceVelocityCurve", "FiberForceLengthCurve",
                     "TendonForceLengthCurve", "fiber_damping", "MuscleFixedWidthPennationModel",
                     "MuscleFirstOrderActivationDynamicModel"});

@@ -13,6 +13,7 @@
 #include "reconsim/io/NumberFormat.h"
 #include "reconsim/model/Kinematics.h"
 #include "reconsim/model/State.h"
+#include "reconsim/model/muscles/MuscleModel.h"
 
 namespace reconsim {
 
@@ -378,12 +379,38 @@ class OsimWriter {
     }
   }
 
+  // A muscle model's properties: its own as elements of the muscle, a curve
+  // object's ("Curve.property") inside an element of that curve's class.
+  void add_model_properties(pugi::xml_node node, const std::string& muscle,
+                            const MuscleModel& model) {
+    std::map<std::string, pugi::xml_node> curves;
+    for (const auto& [name, value] : model.properties()) {
+      const std::size_t dot = name.find('.');
+      if (dot == std::string::npos) {
+        add_text(node, name.c_str(),
+                 name == "ignore_tendon_compliance" ? (value != 0 ? "true" : "false")
+                                                    : format_number(value));
+        continue;
+      }
+      const std::string curve = name.substr(0, dot);
+      auto it = curves.find(curve);
+      if (it == curves.end()) {
+        it = curves.emplace(curve, named_child(node, curve.c_str(), muscle + "_" + curve)).first;
+      }
+      add_text(it->second, name.substr(dot + 1).c_str(), format_number(value));
+    }
+  }
+
   void add_muscles(pugi::xml_node force_set) {
     pugi::xml_node objects = force_set.append_child("objects");
     std::map<std::string, std::vector<std::string>> groups;
     for (int m = 0; m < static_cast<int>(model_.muscles.size()); ++m) {
       const Muscle& muscle = model_.muscles[m];
-      pugi::xml_node node = named_child(objects, "Schutte1993Muscle_Deprecated", muscle.name);
+      // A muscle with a model of its own keeps its class and the model's properties;
+      // the others are the Hill model on their curves, as Schutte's.
+      const MuscleModel* own = muscle.model.get();
+      pugi::xml_node node =
+          named_child(objects, own ? own->kind() : "Schutte1993Muscle_Deprecated", muscle.name);
       pugi::xml_node path = named_child(node, "GeometryPath", "path");
       pugi::xml_node set = path.append_child("PathPointSet").append_child("objects");
       for (std::size_t i = 0; i < muscle.points.size(); ++i) add_point(set, muscle, i);
@@ -393,10 +420,15 @@ class OsimWriter {
                format_number(model_.parameter(m, MuscleParameter::OptimalFiberLength)));
       add_text(node, "tendon_slack_length",
                format_number(model_.parameter(m, MuscleParameter::TendonSlackLength)));
-      add_text(node, "pennation_angle",
+      add_text(node, own ? "pennation_angle_at_optimal" : "pennation_angle",
                format_number(model_.parameter(m, MuscleParameter::PennationAngle)));
       add_text(node, "max_contraction_velocity",
                format_number(model_.parameter(m, MuscleParameter::MaxContractionVelocity)));
+      if (own) {
+        add_model_properties(node, muscle.name, *own);
+        for (const std::string& group : muscle.groups) groups[group].push_back(muscle.name);
+        continue;
+      }
       const std::pair<MuscleCurve, const char*> curves[] = {
           {MuscleCurve::TendonForceLength, "tendon_force_length_curve"},
           {MuscleCurve::ActiveForceLength, "active_force_length_curve"},

@@ -30,16 +30,16 @@ bool is_muscle_model_kind(const std::string& kind) {
 }
 
 std::shared_ptr<const MuscleModel> make_muscle_model(const std::string& kind,
-                                                     const MuscleModelProperties& properties) {
+                                                     const MuscleModelProperties& properties,
+                                                     std::vector<std::string>* ignored) {
   for (const Kind& k : kKinds) {
     if (kind != k.name) continue;
     std::shared_ptr<const MuscleModel> model = k.build(properties);
-    // A name the model does not know is a typing error, not a default.
-    const MuscleModelProperties known = model->properties();
-    for (const auto& [name, value] : properties) {
-      bool found = false;
-      for (const auto& [known_name, known_value] : known) found = found || known_name == name;
-      if (!found) throw std::invalid_argument(kind + " has no property " + name);
+    if (ignored) {  // the names the model did not take
+      const MuscleModelProperties used = model->properties();
+      for (const auto& entry : properties) {
+        if (!has_property(used, entry.first)) ignored->push_back(entry.first);
+      }
     }
     return model;
   }

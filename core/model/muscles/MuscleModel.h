@@ -50,10 +50,12 @@ class MuscleModel {
 // Whether `kind` names a muscle class that has a model here.
 bool is_muscle_model_kind(const std::string& kind);
 // The model of class `kind` with `properties` (unnamed ones take their defaults).
-// Throws std::invalid_argument with a message for the user on an unknown kind,
-// an unknown property or parameters the model refuses.
+// Throws std::invalid_argument with a message for the user on an unknown kind or
+// parameters the model refuses. Properties the model does not have are ignored,
+// and listed in `ignored` when given.
 std::shared_ptr<const MuscleModel> make_muscle_model(const std::string& kind,
-                                                     const MuscleModelProperties& properties);
+                                                     const MuscleModelProperties& properties,
+                                                     std::vector<std::string>* ignored = nullptr);
 
 // For models' builders: the value of `name` in `properties`, else `fallback`.
 double property_or(const MuscleModelProperties& properties, const std::string& name,
