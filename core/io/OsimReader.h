@@ -23,9 +23,10 @@
 //   * Muscles (Thelen2003Muscle, Millard2012EquilibriumMuscle, Schutte1993Muscle,
 //     Delp1990Muscle) keep their names, paths (PathPoint, ConditionalPathPoint with
 //     its range, MovingPathPoint with its functions), groups and parameters.
-//     Thelen's analytic curves are sampled into natural cubic splines with the file's
-//     parameters; Schutte's and Delp's curves are the file's functions. Millard's
-//     Bezier curves are not sampled (a warning says so).
+//     Thelen2003Muscle and Millard2012EquilibriumMuscle get their own model
+//     (core/model/muscles: analytic and quintic Bezier curves, OpenSim's equilibrium)
+//     from the file's properties, and their curves sampled for display and SIMM;
+//     Schutte's and Delp's curves are the file's functions.
 // What cannot be expressed (an unsupported joint or function type, a reversed joint,
 // a body or frame that is missing) is refused with a ParseError at its line; what is
 // read but not used (wrap objects, constraints, other forces, display settings) and
