@@ -18,7 +18,10 @@
 #include <string>
 
 #include "common/TestPaths.h"
+#include "reconsim/io/ModelReader.h"
+#include "reconsim/io/ModelWriter.h"
 #include "reconsim/io/OsimReader.h"
+#include "reconsim/io/OsimWriter.h"
 #include "reconsim/model/MuscleTendon.h"
 #include "reconsim/model/muscles/MuscleModel.h"
 
@@ -110,7 +113,9 @@ void expect_parameters(const Model& model, int m, const json& params, const std:
   }
   // An optional property OpenSim leaves unset is unset here too.
   for (const auto& [property, value] : theirs) {
-    if (std::isnan(value)) EXPECT_FALSE(has_property(ours, property)) << name << " " << property;
+    if (std::isnan(value)) {
+      EXPECT_FALSE(has_property(ours, property)) << name << " " << property;
+    }
   }
 }
 
@@ -176,6 +181,44 @@ TEST(OpenSimEquilibrium, Gait2392Thelen2003MusclesMatchOpenSim) {
 }
 TEST(OpenSimEquilibrium, WristSchutte1993MusclesOnTheFilesCurvesMatchOpenSim) {
   expect_equilibria_match("wrist");
+}
+
+// A model read and written back as .osim keeps each muscle's class and every
+// property of its model, so it gives the same equilibria; written as SIMM files
+// (which only hold curves) its muscles are their curves sampled, and the file says so.
+TEST(OpenSimEquilibrium, MuscleModelsSurviveWritingAndReadingBack) {
+  const std::string path = model_dir() + "/Rajagopal2016.osim";
+  if (!fs::exists(path)) GTEST_SKIP() << "no " << path;
+  const Model model = read_osim(path).model;
+  const fs::path dir = test::fresh_test_dir("muscle_models_round_trip");
+  const std::string written = (dir / "written.osim").string();
+  export_osim(model, written);
+  const Model back = read_osim(written).model;
+  ASSERT_EQ(back.muscles.size(), model.muscles.size());
+  for (std::size_t m = 0; m < model.muscles.size(); ++m) {
+    const Muscle& a = model.muscles[m];
+    const Muscle& b = back.muscles[m];
+    ASSERT_TRUE(a.model && b.model) << a.name;
+    EXPECT_EQ(std::string(a.model->kind()), b.model->kind()) << a.name;
+    EXPECT_EQ(a.model->properties(), b.model->properties()) << a.name;
+    MuscleTendonParameters pa = MuscleTendonParameters::of(model, static_cast<int>(m));
+    MuscleTendonParameters pb = MuscleTendonParameters::of(back, static_cast<int>(m));
+    for (double stretch : {0.9, 1.0, 1.1, 1.3}) {
+      const double lmt = stretch * (pa.tendon_slack_length + pa.optimal_fiber_length);
+      EXPECT_EQ(solve_isometric(pa, lmt).tendon_force, solve_isometric(pb, lmt).tendon_force)
+          << a.name;
+    }
+  }
+  const SavedFiles saved = save_model(model, dir.string(), "simm");
+  std::ifstream msl(saved.muscle_file);
+  const std::string text((std::istreambuf_iterator<char>(msl)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("vasint_r is a Millard2012EquilibriumMuscle muscle"), std::string::npos);
+  const Model simm = load_model(saved.joint_file).model;
+  const int m = simm.find_muscle("vasint_r");
+  ASSERT_GE(m, 0);
+  EXPECT_FALSE(simm.muscles[m].model);
+  EXPECT_TRUE(simm.muscles[m].curve(MuscleCurve::TendonForceLength));
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -77,9 +77,8 @@ CompliantSolution solve_compliant(const FixedWidthPennation& pennation, double l
       if (fraction <= std::sqrt(eps)) break;
       fraction *= 0.5;
     }
-    r_previous = r;
+    r_previous = r;  // `slope` is already the slope at x
     x_previous = x;
-    residual(x, slope);
     ++iterations;
   }
   s.iterations = iterations;

@@ -1,5 +1,6 @@
 #include "reconsim/model/muscles/QuinticBezierCurve.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -26,6 +27,37 @@ QuinticBezierCurve::QuinticBezierCurve(std::vector<Piece> pieces, double slope_b
                                        double slope_after)
     : pieces_(std::move(pieces)), slope_before_(slope_before), slope_after_(slope_after) {
   if (pieces_.empty()) throw std::invalid_argument("a Bezier curve needs at least one piece");
+  for (const Piece& p : pieces_) {
+    Table t;
+    for (int k = 0; k <= kNodes; ++k) {
+      const double u = static_cast<double>(k) / kNodes;
+      t.x[k] = bezier(p.x, u);
+      t.dxdu[k] = bezier_slope(p.x, u);
+    }
+    tables_.push_back(t);
+  }
+}
+
+double QuinticBezierCurve::start_u(std::size_t piece, double x) const {
+  const Table& t = tables_[piece];
+  int k = 0;
+  while (k + 1 < kNodes && !(x < t.x[k + 1])) ++k;
+  const double h = 1.0 / kNodes;
+  const double dx = t.x[k + 1] - t.x[k];
+  if (!(dx > 0)) return (k + 0.5) * h;
+  // The inverse of the cubic Hermite x(u) on the node interval, to first order
+  // around the secant's guess: good to a few parts in a million.
+  double s = (x - t.x[k]) / dx;
+  for (int i = 0; i < 2; ++i) {
+    const double s2 = s * s, s3 = s2 * s;
+    const double xs = (2 * s3 - 3 * s2 + 1) * t.x[k] + (s3 - 2 * s2 + s) * h * t.dxdu[k] +
+                      (-2 * s3 + 3 * s2) * t.x[k + 1] + (s3 - s2) * h * t.dxdu[k + 1];
+    const double ds = (6 * s2 - 6 * s) * t.x[k] + (3 * s2 - 4 * s + 1) * h * t.dxdu[k] +
+                      (-6 * s2 + 6 * s) * t.x[k + 1] + (3 * s2 - 2 * s) * h * t.dxdu[k + 1];
+    if (!(ds > 0)) break;
+    s = std::clamp(s - (xs - x) / ds, 0.0, 1.0);
+  }
+  return (k + s) * h;
 }
 
 double QuinticBezierCurve::bezier(const std::array<double, 6>& p, double u) {
@@ -45,17 +77,34 @@ double QuinticBezierCurve::bezier_slope(const std::array<double, 6>& p, double u
                 u2 * u2 * (p[5] - p[4]));
 }
 
-double QuinticBezierCurve::solve_u(const Piece& piece, double x) {
+namespace {
+
+// The Bezier polynomial and its slope in u at once (the powers shared).
+inline double bezier_and_slope(const std::array<double, 6>& p, double u, double& slope) {
+  const double v = 1.0 - u;
+  const double u2 = u * u, v2 = v * v, u3 = u2 * u, v3 = v2 * v;
+  slope = 5.0 * (v2 * v2 * (p[1] - p[0]) + 4.0 * v3 * u * (p[2] - p[1]) +
+                 6.0 * v2 * u2 * (p[3] - p[2]) + 4.0 * v * u3 * (p[4] - p[3]) +
+                 u2 * u2 * (p[5] - p[4]));
+  return v2 * v3 * p[0] + 5.0 * v2 * v2 * u * p[1] + 10.0 * v3 * u2 * p[2] +
+         10.0 * v2 * u3 * p[3] + 5.0 * v * u2 * u2 * p[4] + u2 * u3 * p[5];
+}
+
+}  // namespace
+
+double QuinticBezierCurve::solve_u(const Piece& piece, double x, double start) {
   // x(u) rises monotonically (the control points do), so Newton's steps kept inside
   // a bracket that halves when they leave it find u to the last bits.
   const double x0 = piece.x[0], x5 = piece.x[5];
   if (x <= x0) return 0.0;
   if (x >= x5) return 1.0;
   double lo = 0.0, hi = 1.0;
-  double u = (x - x0) / (x5 - x0);
-  const double tolerance = 4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(x), std::abs(x5 - x0));
+  double u = start >= 0.0 && start <= 1.0 ? start : (x - x0) / (x5 - x0);
+  const double tolerance =
+      4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(x), std::abs(x5 - x0));
   for (int i = 0; i < 100; ++i) {
-    const double f = bezier(piece.x, u) - x;
+    double d;
+    const double f = bezier_and_slope(piece.x, u, d) - x;
     if (std::abs(f) <= tolerance) break;
     if (f < 0) {
       lo = u;
@@ -63,7 +112,6 @@ double QuinticBezierCurve::solve_u(const Piece& piece, double x) {
       hi = u;
     }
     if (hi - lo <= 4.0 * std::numeric_limits<double>::epsilon()) break;
-    const double d = bezier_slope(piece.x, u);
     double next = d > 0 ? u - f / d : lo - 1.0;
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     u = next;
@@ -84,11 +132,12 @@ double QuinticBezierCurve::value_and_slope(double x, double& slope) const {
   std::size_t i = 0;
   while (i + 1 < pieces_.size() && !(x < pieces_[i].x[5])) ++i;
   const Piece& p = pieces_[i];
-  const double u = solve_u(p, x);
+  const double u = solve_u(p, x, start_u(i, x));
   const double dx = bezier_slope(p.x, u);
-  const double dy = bezier_slope(p.y, u);
+  double dy;
+  const double y = bezier_and_slope(p.y, u, dy);
   slope = dx != 0 ? dy / dx : 0.0;
-  return bezier(p.y, u);
+  return y;
 }
 
 double QuinticBezierCurve::value(double x) const {

@@ -43,11 +43,21 @@ class QuinticBezierCurve {
   // The Bezier polynomial of six control points and its first derivative in u.
   static double bezier(const std::array<double, 6>& p, double u);
   static double bezier_slope(const std::array<double, 6>& p, double u);
-  // The u in [0, 1] where the piece's x(u) equals x (x within the piece).
-  static double solve_u(const Piece& piece, double x);
+  // The u in [0, 1] where the piece's x(u) equals x (x within the piece), from `u`.
+  static double solve_u(const Piece& piece, double x, double u = -1.0);
 
  private:
+  // Where each piece's x(u) is at u = k / kNodes, and its slope there: where the
+  // solve for u starts (cubic Hermite between the two nodes around x), so that
+  // one or two Newton steps reach it.
+  static constexpr int kNodes = 8;
+  struct Table {
+    std::array<double, kNodes + 1> x{}, dxdu{};
+  };
+  double start_u(std::size_t piece, double x) const;
+
   std::vector<Piece> pieces_;
+  std::vector<Table> tables_;
   double slope_before_ = 0.0, slope_after_ = 0.0;
 };
 
