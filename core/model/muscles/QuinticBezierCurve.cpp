@@ -45,10 +45,10 @@ double QuinticBezierCurve::start_u(std::size_t piece, double x) const {
   const double h = 1.0 / kNodes;
   const double dx = t.x[k + 1] - t.x[k];
   if (!(dx > 0)) return (k + 0.5) * h;
-  // The inverse of the cubic Hermite x(u) on the node interval, to first order
-  // around the secant's guess: good to a few parts in a million.
+  // The inverse of the cubic Hermite x(u) on the node interval, one Newton step
+  // from the secant's guess: good to about a part in a million.
   double s = (x - t.x[k]) / dx;
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < 1; ++i) {
     const double s2 = s * s, s3 = s2 * s;
     const double xs = (2 * s3 - 3 * s2 + 1) * t.x[k] + (s3 - 2 * s2 + s) * h * t.dxdu[k] +
                       (-2 * s3 + 3 * s2) * t.x[k + 1] + (s3 - s2) * h * t.dxdu[k + 1];
@@ -113,7 +113,12 @@ double QuinticBezierCurve::solve_u(const Piece& piece, double x, double start) {
     }
     if (hi - lo <= 4.0 * std::numeric_limits<double>::epsilon()) break;
     double next = d > 0 ? u - f / d : lo - 1.0;
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) {
+      next = 0.5 * (lo + hi);
+    } else if (std::abs(next - u) < 1e-9) {
+      // Newton's error after a step this small is of its square: below the last bit.
+      return next;
+    }
     u = next;
   }
   return u;

@@ -50,7 +50,7 @@ class QuinticBezierCurve {
   // Where each piece's x(u) is at u = k / kNodes, and its slope there: where the
   // solve for u starts (cubic Hermite between the two nodes around x), so that
   // one or two Newton steps reach it.
-  static constexpr int kNodes = 8;
+  static constexpr int kNodes = 16;
   struct Table {
     std::array<double, kNodes + 1> x{}, dxdu{};
   };
