@@ -311,7 +311,13 @@ class Solver {
 MuscleTendonEquilibrium solve_isometric(const MuscleTendonParameters& parameters,
                                         double muscle_tendon_length,
                                         EquilibriumGuess* guess) {
-  if (parameters.model) return parameters.model->solve_isometric(parameters, muscle_tendon_length);
+  if (parameters.model) {
+    // The table's fiber length is only where the model starts looking.
+    EquilibriumGuess::Start start;
+    const bool tabled = guess && guess->start_at(parameters, muscle_tendon_length, start);
+    return parameters.model->solve_isometric(parameters, muscle_tendon_length,
+                                             tabled ? start.fiber_length : -1.0);
+  }
   return Solver(parameters, muscle_tendon_length, guess).solve();
 }
 
@@ -323,6 +329,7 @@ void EquilibriumGuess::reset(const MuscleTendonParameters& p) {
   curves_[0] = p.tendon_force_length;
   curves_[1] = p.active_force_length;
   curves_[2] = p.passive_force_length;
+  model_ = p.model;
   step_ = kSpan * l0_ / (kNodes - 1);
   inverse_step_ = step_ > 0 ? 1.0 / step_ : 0.0;
   solved_ = 0;

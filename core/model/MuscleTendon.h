@@ -67,7 +67,7 @@ class EquilibriumGuess {
     return p.optimal_fiber_length == l0_ && p.tendon_slack_length == ls_ &&
            p.pennation_angle == alpha0_ && p.activation == activation_ &&
            p.tendon_force_length == curves_[0] && p.active_force_length == curves_[1] &&
-           p.passive_force_length == curves_[2];
+           p.passive_force_length == curves_[2] && p.model == model_;
   }
   // Forgets the samples and keeps the parameters they will be solved for.
   void reset(const MuscleTendonParameters& p);
@@ -95,6 +95,7 @@ class EquilibriumGuess {
   static constexpr double kSpan = 3.0;
   double l0_ = 0.0, ls_ = 0.0, alpha0_ = 0.0, activation_ = -1.0;
   const ScalarFunction* curves_[3] = {nullptr, nullptr, nullptr};
+  const MuscleModel* model_ = nullptr;
   double step_ = 0.0, inverse_step_ = 0.0;  // metres of lMT between samples
   std::uint64_t solved_ = 0;                // bit i: sample i is solved
   std::array<double, kNodes> fiber_{};      // equilibrium fiber length at each sample, m

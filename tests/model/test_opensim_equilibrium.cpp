@@ -135,10 +135,16 @@ void expect_equilibria_match(const std::string& file) {
     expect_parameters(model, m, params, name);
     MuscleTendonParameters p = MuscleTendonParameters::of(model, m);
     p.activation = 1.0;
+    EquilibriumGuess guess;  // as a pose's evaluation solves: from the table's start
+    guess.reset(p);
     for (const json& pose : ref["poses"]) {
       const json& r = pose["muscles"][name];
       const double lmt = r["length"];
       const MuscleTendonEquilibrium e = solve_isometric(p, lmt);
+      const MuscleTendonEquilibrium started = solve_isometric(p, lmt, &guess);
+      EXPECT_NEAR(started.fiber_length, e.fiber_length, 1e-8) << name;
+      EXPECT_NEAR(started.tendon_force, e.tendon_force, 1e-6 * p.max_force) << name;
+      EXPECT_EQ(started.fiber_at_minimum, e.fiber_at_minimum) << name;
       const std::string at = name + " at pose " + std::to_string(pose["index"].get<int>());
       const double ft = r["tendon_force"];
       const double force_error = std::abs(e.tendon_force - ft);

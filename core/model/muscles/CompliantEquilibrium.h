@@ -31,7 +31,7 @@ struct CompliantSolution {
 // tolerance (1e-8 F0M, OpenSim's) and `max_iterations` how long OpenSim looks.
 template <class Fibers, class Tendon>
 CompliantSolution solve_compliant(const FixedWidthPennation& pennation, double l0, double ls,
-                                  double lmt, double minimum, double max_force,
+                                  double lmt, double minimum, double max_force, double guess,
                                   int max_iterations, const Fibers& fibers,
                                   const Tendon& tendon) {
   const double eps = std::numeric_limits<double>::epsilon();
@@ -54,9 +54,31 @@ CompliantSolution solve_compliant(const FixedWidthPennation& pennation, double l
   CompliantSolution s;
   double slope = 0.0;
 
+  const double tolerance = std::max(1e-8 * max_force, significant * 10) / max_force;
+
+  // From a guess: Newton's steps to the root itself. OpenSim stops anywhere its
+  // force error is below `tolerance`, within tolerance / r' of the root; where r is
+  // steep enough (r' > 1e3 tolerance per metre) that is within a micrometre's
+  // thousandth of it, and the root is its answer. Where r is flatter, or the steps
+  // wander, OpenSim's own iteration below decides.
+  if (guess > minimum) {
+    double x = guess, r = residual(x, slope);
+    for (int i = 0; i < 6 && std::abs(r) > 1e-14; ++i) {
+      if (!(slope > 0)) break;
+      x -= r / slope;
+      if (!(x > minimum)) break;
+      r = residual(x, slope);
+      s.iterations = i + 1;
+    }
+    if (std::abs(r) <= 1e-14 && x > minimum && slope > 1e3 * tolerance && std::abs(x - guess) < 0.2 * l0) {
+      s.fiber_length = x;
+      return s;
+    }
+    s.iterations = 0;
+  }
+
   // OpenSim's iteration: Newton's steps from the tendon stretched 1%, each step
   // halved until the error falls, the fibers kept no shorter than `minimum`.
-  const double tolerance = std::max(1e-8 * max_force, significant * 10) / max_force;
   double x = std::max(pennation.fiber_length(lmt, 1.01 * ls), minimum);
   double r = residual(x, slope);
   double r_previous = r, x_previous = x;

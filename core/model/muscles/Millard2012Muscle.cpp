@@ -137,8 +137,8 @@ double Millard2012Muscle::minimum_fiber_length(double l0, double alpha0) const {
                            pennation.minimum_fiber_length()));
 }
 
-MuscleTendonEquilibrium Millard2012Muscle::solve_isometric(const MuscleTendonParameters& p,
-                                                           double lmt) const {
+MuscleTendonEquilibrium Millard2012Muscle::solve_isometric(const MuscleTendonParameters& p, double lmt,
+                                                           double fiber_length_guess) const {
   const double l0 = p.optimal_fiber_length, ls = p.tendon_slack_length, f0 = p.max_force;
   const FixedWidthPennation pennation(l0, p.pennation_angle, p_.maximum_pennation_angle);
   const double minimum = minimum_fiber_length(l0, p.pennation_angle);
@@ -160,7 +160,7 @@ MuscleTendonEquilibrium Millard2012Muscle::solve_isometric(const MuscleTendonPar
     at_minimum = lm <= minimum;
   } else {
     auto tendon = [&](double lt_n, double& slope) { return tendon_.value_and_slope(lt_n, slope); };
-    const CompliantSolution s = solve_compliant(pennation, l0, ls, lmt, minimum, f0, 200, fibers, tendon);
+    const CompliantSolution s = solve_compliant(pennation, l0, ls, lmt, minimum, f0, fiber_length_guess, 200, fibers, tendon);
     lm = s.fiber_length;
     at_minimum = s.at_minimum || lm <= minimum;
     e.iterations = s.iterations;

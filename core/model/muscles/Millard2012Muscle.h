@@ -34,8 +34,9 @@ class Millard2012Muscle : public MuscleModel {
 
   const char* kind() const override { return kKind; }
   MuscleModelProperties properties() const override;
-  MuscleTendonEquilibrium solve_isometric(const MuscleTendonParameters& p,
-                                          double lmt) const override;
+  using MuscleModel::solve_isometric;
+  MuscleTendonEquilibrium solve_isometric(const MuscleTendonParameters& p, double lmt,
+                                          double fiber_length_guess) const override;
   ScalarFunction sampled_curve(MuscleCurve curve) const override;
 
   const Millard2012Parameters& parameters() const { return p_; }

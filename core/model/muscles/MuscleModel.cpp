@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "reconsim/model/MuscleTendon.h"
 #include "reconsim/model/muscles/Millard2012Muscle.h"
 #include "reconsim/model/muscles/Thelen2003Muscle.h"
 
@@ -21,6 +22,11 @@ const Kind kKinds[] = {
 };
 
 }  // namespace
+
+MuscleTendonEquilibrium MuscleModel::solve_isometric(const MuscleTendonParameters& p,
+                                                     double lmt) const {
+  return solve_isometric(p, lmt, -1.0);
+}
 
 bool is_muscle_model_kind(const std::string& kind) {
   for (const Kind& k : kKinds) {

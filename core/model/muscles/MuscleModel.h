@@ -38,8 +38,11 @@ class MuscleModel {
 
   // The fibers and tendon in static equilibrium at muscle-tendon length `lmt` with
   // zero fiber velocity, for the muscle's F0M, l0M, lsT, alpha0 and activation.
-  virtual MuscleTendonEquilibrium solve_isometric(const MuscleTendonParameters& p,
-                                                  double lmt) const = 0;
+  // `fiber_length_guess` (m, when positive) is where the equilibrium is probably:
+  // a model may start there when that gives OpenSim's answer all the same.
+  virtual MuscleTendonEquilibrium solve_isometric(const MuscleTendonParameters& p, double lmt,
+                                                  double fiber_length_guess) const = 0;
+  MuscleTendonEquilibrium solve_isometric(const MuscleTendonParameters& p, double lmt) const;
 
   // The model's curve in the variables of the curve model (tendon strain, fiber
   // length / l0M, fiber velocity / (vmax l0M)), sampled densely, for formats that

@@ -40,7 +40,11 @@ QuinticBezierCurve::QuinticBezierCurve(std::vector<Piece> pieces, double slope_b
 
 double QuinticBezierCurve::start_u(std::size_t piece, double x) const {
   const Table& t = tables_[piece];
-  int k = 0;
+  // x(u) is close to linear: guess the node interval from the span, then step.
+  const double span = t.x[kNodes] - t.x[0];
+  int k = span > 0 ? static_cast<int>((x - t.x[0]) / span * kNodes) : 0;
+  k = std::clamp(k, 0, kNodes - 1);
+  while (k > 0 && x < t.x[k]) --k;
   while (k + 1 < kNodes && !(x < t.x[k + 1])) ++k;
   const double h = 1.0 / kNodes;
   const double dx = t.x[k + 1] - t.x[k];

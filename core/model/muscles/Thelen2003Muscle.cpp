@@ -97,8 +97,8 @@ double Thelen2003Muscle::tendon_force_length(double lt_n, double& slope) const {
   return 0.0;
 }
 
-MuscleTendonEquilibrium Thelen2003Muscle::solve_isometric(const MuscleTendonParameters& p,
-                                                          double lmt) const {
+MuscleTendonEquilibrium Thelen2003Muscle::solve_isometric(const MuscleTendonParameters& p, double lmt,
+                                                           double fiber_length_guess) const {
   const double l0 = p.optimal_fiber_length, ls = p.tendon_slack_length, f0 = p.max_force;
   const FixedWidthPennation pennation(l0, p.pennation_angle, p_.maximum_pennation_angle);
   const double minimum = pennation.minimum_fiber_length();
@@ -111,7 +111,7 @@ MuscleTendonEquilibrium Thelen2003Muscle::solve_isometric(const MuscleTendonPara
     return a * active + passive;
   };
   auto tendon = [&](double lt_n, double& slope) { return tendon_force_length(lt_n, slope); };
-  const CompliantSolution s = solve_compliant(pennation, l0, ls, lmt, minimum, f0, 20, fibers, tendon);
+  const CompliantSolution s = solve_compliant(pennation, l0, ls, lmt, minimum, f0, fiber_length_guess, 20, fibers, tendon);
 
   MuscleTendonEquilibrium e;
   e.muscle_tendon_length = lmt;

@@ -33,8 +33,9 @@ class Thelen2003Muscle : public MuscleModel {
 
   const char* kind() const override { return kKind; }
   MuscleModelProperties properties() const override;
-  MuscleTendonEquilibrium solve_isometric(const MuscleTendonParameters& p,
-                                          double lmt) const override;
+  using MuscleModel::solve_isometric;
+  MuscleTendonEquilibrium solve_isometric(const MuscleTendonParameters& p, double lmt,
+                                          double fiber_length_guess) const override;
   ScalarFunction sampled_curve(MuscleCurve curve) const override;
 
   const Thelen2003Parameters& parameters() const { return p_; }
