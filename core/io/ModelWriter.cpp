@@ -175,7 +175,7 @@ void write_muscle(std::ostream& out, const Model& model, const Muscle& muscle) {
   for (const auto& [name, value] : muscle.extra_parameters) {
     out << name << " " << format_number(value) << "\n";
   }
-  if (muscle.model) {
+  if (muscle.model && !muscle.model->uses_curves()) {
     // SIMM's muscle is the Hill model on curves: a model of another kind is written
     // as its curves sampled, and says so.
     out << "/* " << muscle.name << " is a " << muscle.model->kind()

@@ -1013,7 +1013,15 @@ class Reader {
                     "TendonForceLengthCurve", "fiber_damping", "MuscleFixedWidthPennationModel",
                     "MuscleFirstOrderActivationDynamicModel"});
     } else {
-      // Schutte 1993 and Delp 1990: the curves are functions in the file.
+      // Schutte 1993 and Delp 1990: the curves are functions in the file. OpenSim's
+      // Schutte1993Muscle_Deprecated finds its equilibrium its own way: its model.
+      if (is_muscle_model_kind(type)) {
+        MuscleModelProperties properties;
+        for (const char* name : {"time_scale", "activation1", "activation2", "damping"}) {
+          if (n.child(name)) properties.emplace_back(name, doc_.child_number(n, name, 0.0));
+        }
+        muscle.model = muscle_model(n, muscle.name, type, properties);
+      }
       const std::pair<const char*, MuscleCurve> curves[] = {
           {"tendon_force_length_curve", MuscleCurve::TendonForceLength},
           {"active_force_length_curve", MuscleCurve::ActiveForceLength},
@@ -1022,8 +1030,16 @@ class Reader {
       for (const auto& [element, curve] : curves) {
         known.insert(element);
         const pugi::xml_node holder = n.child(element);
-        if (!holder) continue;
-        const pugi::xml_node fn = osim::function_child(holder);
+        // Older files name the function itself for the curve (<SimmSpline
+        // name="tendon_force_length_curve">), as the wrist model does.
+        pugi::xml_node named_function;
+        for (pugi::xml_node c : n.children()) {
+          if (osim::is_function_element(c) && std::string(c.attribute("name").as_string()) == element) {
+            named_function = c;
+          }
+        }
+        if (!holder && !named_function) continue;
+        const pugi::xml_node fn = holder ? osim::function_child(holder) : named_function;
         if (!fn)
           doc_.fail(holder, "muscle " + muscle.name + ": <" + element + "> holds no function");
         osim::Function f =
@@ -1034,7 +1050,11 @@ class Reader {
       }
     }
     for (pugi::xml_node p : n.children()) {
-      if (is_element(p) && !known.count(p.name())) warn_unknown(p, "muscle " + muscle.name);
+      const bool named_curve =
+          osim::is_function_element(p) && known.count(p.attribute("name").as_string());
+      if (is_element(p) && !known.count(p.name()) && !named_curve) {
+        warn_unknown(p, "muscle " + muscle.name);
+      }
     }
     model().muscles.push_back(std::move(muscle));
   }

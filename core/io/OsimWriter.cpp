@@ -420,12 +420,12 @@ class OsimWriter {
                format_number(model_.parameter(m, MuscleParameter::OptimalFiberLength)));
       add_text(node, "tendon_slack_length",
                format_number(model_.parameter(m, MuscleParameter::TendonSlackLength)));
-      add_text(node, own ? "pennation_angle_at_optimal" : "pennation_angle",
+      add_text(node, own && !own->uses_curves() ? "pennation_angle_at_optimal" : "pennation_angle",
                format_number(model_.parameter(m, MuscleParameter::PennationAngle)));
       add_text(node, "max_contraction_velocity",
                format_number(model_.parameter(m, MuscleParameter::MaxContractionVelocity)));
-      if (own) {
-        add_model_properties(node, muscle.name, *own);
+      if (own) add_model_properties(node, muscle.name, *own);
+      if (own && !own->uses_curves()) {  // its curves are its own, not the file's
         for (const std::string& group : muscle.groups) groups[group].push_back(muscle.name);
         continue;
       }

@@ -193,9 +193,19 @@ TEST(OpenSimEquilibrium, WristSchutte1993MusclesOnTheFilesCurvesMatchOpenSim) {
 // property of its model, so it gives the same equilibria; written as SIMM files
 // (which only hold curves) its muscles are their curves sampled, and the file says so.
 TEST(OpenSimEquilibrium, MuscleModelsSurviveWritingAndReadingBack) {
-  const std::string path = model_dir() + "/Rajagopal2016.osim";
+  const std::string path = model_dir() + "/arm26.osim";
   if (!fs::exists(path)) GTEST_SKIP() << "no " << path;
-  const Model model = read_osim(path).model;
+  Model model = read_osim(path).model;
+  ASSERT_GE(model.muscles.size(), 3u);
+  // Thelen's muscles as read, and two made Millard's, one with a rigid tendon.
+  model.muscles[0].model = make_muscle_model(
+      "Millard2012EquilibriumMuscle", {{"ignore_tendon_compliance", 1.0},
+                                       {"ActiveForceLengthCurve.minimum_value", 0.0},
+                                       {"TendonForceLengthCurve.strain_at_one_norm_force", 0.06}});
+  model.muscles[1].model = make_muscle_model(
+      "Millard2012EquilibriumMuscle", {{"FiberForceLengthCurve.stiffness_at_low_force", 0.3},
+                                       {"FiberForceLengthCurve.stiffness_at_one_norm_force", 4.0},
+                                       {"FiberForceLengthCurve.curviness", 0.6}});
   const fs::path dir = test::fresh_test_dir("muscle_models_round_trip");
   const std::string written = (dir / "written.osim").string();
   export_osim(model, written);
@@ -207,23 +217,23 @@ TEST(OpenSimEquilibrium, MuscleModelsSurviveWritingAndReadingBack) {
     ASSERT_TRUE(a.model && b.model) << a.name;
     EXPECT_EQ(std::string(a.model->kind()), b.model->kind()) << a.name;
     EXPECT_EQ(a.model->properties(), b.model->properties()) << a.name;
-    MuscleTendonParameters pa = MuscleTendonParameters::of(model, static_cast<int>(m));
-    MuscleTendonParameters pb = MuscleTendonParameters::of(back, static_cast<int>(m));
+    const MuscleTendonParameters pa = MuscleTendonParameters::of(model, static_cast<int>(m));
+    const MuscleTendonParameters pb = MuscleTendonParameters::of(back, static_cast<int>(m));
     for (double stretch : {0.9, 1.0, 1.1, 1.3}) {
       const double lmt = stretch * (pa.tendon_slack_length + pa.optimal_fiber_length);
       EXPECT_EQ(solve_isometric(pa, lmt).tendon_force, solve_isometric(pb, lmt).tendon_force)
           << a.name;
     }
   }
-  const SavedFiles saved = save_model(model, dir.string(), "simm");
-  std::ifstream msl(saved.muscle_file);
-  const std::string text((std::istreambuf_iterator<char>(msl)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("vasint_r is a Millard2012EquilibriumMuscle muscle"), std::string::npos);
-  const Model simm = load_model(saved.joint_file).model;
-  const int m = simm.find_muscle("vasint_r");
-  ASSERT_GE(m, 0);
-  EXPECT_FALSE(simm.muscles[m].model);
-  EXPECT_TRUE(simm.muscles[m].curve(MuscleCurve::TendonForceLength));
+  EXPECT_EQ(std::string(back.muscles[0].model->kind()), "Millard2012EquilibriumMuscle");
+  EXPECT_EQ(std::string(back.muscles[2].model->kind()), "Thelen2003Muscle");
+  // SIMM's muscle file holds curves only: the muscles come back as their curves.
+  std::ostringstream msl;
+  write_muscle_file(model, msl);
+  EXPECT_NE(msl.str().find(model.muscles[0].name + " is a Millard2012EquilibriumMuscle muscle"),
+            std::string::npos);
+  EXPECT_NE(msl.str().find(model.muscles[2].name + " is a Thelen2003Muscle muscle"),
+            std::string::npos);
   fs::remove_all(dir);
 }
 

@@ -4,6 +4,7 @@
 
 #include "reconsim/model/MuscleTendon.h"
 #include "reconsim/model/muscles/Millard2012Muscle.h"
+#include "reconsim/model/muscles/Schutte1993Muscle.h"
 #include "reconsim/model/muscles/Thelen2003Muscle.h"
 
 namespace reconsim {
@@ -19,6 +20,7 @@ struct Kind {
 const Kind kKinds[] = {
     {Millard2012Muscle::kKind, &Millard2012Muscle::from_properties},
     {Thelen2003Muscle::kKind, &Thelen2003Muscle::from_properties},
+    {Schutte1993Muscle::kKind, &Schutte1993Muscle::from_properties},
 };
 
 }  // namespace

@@ -44,6 +44,10 @@ class MuscleModel {
                                                   double fiber_length_guess) const = 0;
   MuscleTendonEquilibrium solve_isometric(const MuscleTendonParameters& p, double lmt) const;
 
+  // Whether the model works on the muscle's own curves (those of
+  // MuscleTendonParameters, the file's functions) rather than curves of its own.
+  virtual bool uses_curves() const { return false; }
+
   // The model's curve in the variables of the curve model (tendon strain, fiber
   // length / l0M, fiber velocity / (vmax l0M)), sampled densely, for formats that
   // can only hold curves (SIMM) and for display.
