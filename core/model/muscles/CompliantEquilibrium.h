@@ -7,7 +7,9 @@
 // solves it (Newton's steps from the tendon stretched by 1%, to a force error of
 // 1e-8 F0M), so that where r is nearly flat (fibers about to go slack) or has
 // more than one root the same fiber length is found; where OpenSim's steps would
-// not converge, Newton's steps kept inside that bracket finish the job.
+// not converge, Newton's steps kept inside that bracket finish the job. From a
+// guess (a pose's table) plain Newton steps are taken first, and kept where they
+// give OpenSim's answer to a nanometre.
 #pragma once
 
 #include <algorithm>
@@ -57,10 +59,9 @@ CompliantSolution solve_compliant(const FixedWidthPennation& pennation, double l
   const double tolerance = std::max(1e-8 * max_force, significant * 10) / max_force;
 
   // From a guess: Newton's steps to the root itself. OpenSim stops anywhere its
-  // force error is below `tolerance`, within tolerance / r' of the root; where r is
-  // steep enough (r' > 1e3 tolerance per metre) that is within a micrometre's
-  // thousandth of it, and the root is its answer. Where r is flatter, or the steps
-  // wander, OpenSim's own iteration below decides.
+  // force error is below `tolerance`, so within tolerance / r' of the root; where r
+  // is steep enough for that to be under a nanometre, the root is its answer.
+  // Where r is flatter, or the steps wander, OpenSim's own iteration below decides.
   if (guess > minimum) {
     double x = guess, r = residual(x, slope);
     for (int i = 0; i < 6 && std::abs(r) > 1e-14; ++i) {
@@ -70,7 +71,9 @@ CompliantSolution solve_compliant(const FixedWidthPennation& pennation, double l
       r = residual(x, slope);
       s.iterations = i + 1;
     }
-    if (std::abs(r) <= 1e-14 && x > minimum && slope > 1e3 * tolerance && std::abs(x - guess) < 0.2 * l0) {
+    constexpr double kAgreement = 1e-9;  // m
+    if (std::abs(r) <= 1e-14 && x > minimum && slope * kAgreement > tolerance &&
+        std::abs(x - guess) < 0.2 * l0) {
       s.fiber_length = x;
       return s;
     }
