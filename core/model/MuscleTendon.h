@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "reconsim/model/Model.h"
+#include "reconsim/model/muscles/MuscleModel.h"
 
 namespace reconsim {
 
@@ -20,6 +21,9 @@ struct MuscleTendonParameters {
   const ScalarFunction* tendon_force_length = nullptr;   // strain -> F/F0M; none: rigid
   const ScalarFunction* active_force_length = nullptr;   // lM/l0M -> F/F0M; none: 0
   const ScalarFunction* passive_force_length = nullptr;  // lM/l0M -> F/F0M; none: 0
+  // A model with curves and an equilibrium of its own (Millard 2012, Thelen 2003);
+  // none: the Hill model on the three curves above.
+  const MuscleModel* model = nullptr;
 
   static MuscleTendonParameters of(const Model& model, int muscle);
 };
@@ -37,6 +41,9 @@ struct MuscleTendonEquilibrium {
   double active_fiber_force = 0.0;       // a F0M fA(lM / l0M), along the fibers, N
   double passive_fiber_force = 0.0;      // F0M fP(lM / l0M), along the fibers, N
   bool slack = false;  // lMT is too short for the tendon to carry force
+  // A model's fibers held at their shortest, carrying no force (OpenSim's clamped
+  // fiber state); the tendon may still pull.
+  bool fiber_at_minimum = false;
   int iterations = 0;  // of the solver
 
   // The parts of the tendon force that the active and the passive fibers carry.
@@ -60,7 +67,7 @@ class EquilibriumGuess {
     return p.optimal_fiber_length == l0_ && p.tendon_slack_length == ls_ &&
            p.pennation_angle == alpha0_ && p.activation == activation_ &&
            p.tendon_force_length == curves_[0] && p.active_force_length == curves_[1] &&
-           p.passive_force_length == curves_[2];
+           p.passive_force_length == curves_[2] && p.model == model_;
   }
   // Forgets the samples and keeps the parameters they will be solved for.
   void reset(const MuscleTendonParameters& p);
@@ -88,6 +95,7 @@ class EquilibriumGuess {
   static constexpr double kSpan = 3.0;
   double l0_ = 0.0, ls_ = 0.0, alpha0_ = 0.0, activation_ = -1.0;
   const ScalarFunction* curves_[3] = {nullptr, nullptr, nullptr};
+  const MuscleModel* model_ = nullptr;
   double step_ = 0.0, inverse_step_ = 0.0;  // metres of lMT between samples
   std::uint64_t solved_ = 0;                // bit i: sample i is solved
   std::array<double, kNodes> fiber_{};      // equilibrium fiber length at each sample, m
@@ -96,6 +104,8 @@ class EquilibriumGuess {
   std::array<std::uint16_t, kNodes> slack_pieces_[2]{};  // active, passive
 };
 
+// A muscle with a model (`parameters.model`) is that model's equilibrium; the rest
+// of this comment is the Hill model on the parameters' curves.
 // Solves FT = FM cos(alpha) with lMT = lT + lM cos(alpha) and lM sin(alpha) =
 // l0M sin(alpha0) (constant thickness). Newton steps on the curves' slopes, as the
 // dissertation does, kept inside a bracket that always holds the root, so the
