@@ -35,9 +35,23 @@ struct PictureArguments {
   bool show_floor = true;
   bool show_frames = false;
   bool show_joint_axes = false;
+  bool show_wraps = true;
+  std::string hide_wraps;
   std::vector<std::string> geometry_path;
   std::string out;
 };
+
+// "A,B,,C" -> {A, B, C}: the lists of names the options take comma-separated.
+std::vector<std::string> split_names(const std::string& text) {
+  std::vector<std::string> names;
+  for (std::size_t begin = 0; begin < text.size();) {
+    std::size_t end = text.find(',', begin);
+    if (end == std::string::npos) end = text.size();
+    if (end > begin) names.push_back(text.substr(begin, end - begin));
+    begin = end + 1;
+  }
+  return names;
+}
 
 std::string joined(const std::vector<std::string>& names) {
   std::string text;
@@ -63,6 +77,10 @@ void add_picture_options(CLI::App* command, PictureArguments& a) {
   command->add_flag("--show-floor,!--no-show-floor", a.show_floor, "draw the floor grid (default)");
   command->add_flag("--show-frames", a.show_frames, "show each segment's frame");
   command->add_flag("--show-joint-axes", a.show_joint_axes, "show the joints' rotation axes");
+  command->add_flag("--show-wraps,!--no-show-wraps", a.show_wraps,
+                    "draw the wrap surfaces (default; inactive ones as gray wireframes)");
+  command->add_option("--hide-wraps", a.hide_wraps,
+                      "segments whose wrap surfaces are not drawn, e.g. r_humerus,base");
   add_renamed_flag(command, "--no-points", "--no-show-points", a.show_points, false);
   add_renamed_flag(command, "--no-floor", "--no-show-floor", a.show_floor, false);
   add_renamed_flag(command, "--segment-frames", "--show-frames", a.show_frames, true);
@@ -81,18 +99,15 @@ render::RenderOptions render_options(const PictureArguments& a) {
   options.height = a.height;
   if (!a.size.empty()) parse_size(a.size, options.width, options.height);
   options.color_by = a.color_by;
-  for (std::size_t begin = 0; begin < a.highlight.size();) {
-    std::size_t end = a.highlight.find(',', begin);
-    if (end == std::string::npos) end = a.highlight.size();
-    if (end > begin) options.highlight.push_back(a.highlight.substr(begin, end - begin));
-    begin = end + 1;
-  }
+  options.highlight = split_names(a.highlight);
   options.wireframe = a.wireframe;
   options.show_bones = a.show_bones;
   options.show_points = a.show_points;
   options.show_floor = a.show_floor;
   options.show_frames = a.show_frames;
   options.show_joint_axes = a.show_joint_axes;
+  options.show_wraps = a.show_wraps;
+  options.hide_wraps = split_names(a.hide_wraps);
   options.geometry_path = a.geometry_path;
   return options;
 }

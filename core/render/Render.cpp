@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "reconsim/model/Evaluation.h"
+#include "reconsim/model/NameSuggestion.h"
 #include "reconsim/render/Highlight.h"
 #include "reconsim/render/ImageWriter.h"
 #include "reconsim/render/PrivateDisplay.h"
@@ -32,7 +33,15 @@ void validate_options(const RenderOptions& options, const Model* model) {
   };
   check_size("width", options.width);
   check_size("height", options.height);
-  if (model) parse_highlight(*model, options.highlight);
+  if (model) {
+    parse_highlight(*model, options.highlight);
+    for (const std::string& segment : options.hide_wraps) {
+      if (model->find_segment(segment) < 0) {
+        throw std::invalid_argument(
+            "hide_wraps: " + unknown_name_message(*model, ModelNameKind::Segment, segment));
+      }
+    }
+  }
 }
 
 State evaluated_state(const Model& model, const State& pose) {

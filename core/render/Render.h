@@ -40,6 +40,11 @@ struct RenderOptions {
   bool show_frames = false;      // each segment's frame as RGB = XYZ axes
   bool show_joint_axes = false;  // each joint's rotation axes at the child's origin
   bool show_floor = true;        // a grid under the lowest bone
+  // Wrap surfaces, semi-transparent in their shapes (an inactive one as a gray
+  // wireframe; one the model marks invisible, WrapObject::visible, not at all).
+  bool show_wraps = true;
+  // Segments (names) whose wrap surfaces are not drawn, whatever show_wraps says.
+  std::vector<std::string> hide_wraps;
   // Folders searched for bone files first, before RECONSIM_GEOMETRY_PATH
   // (colon-separated) and the model's own folders.
   std::vector<std::string> geometry_path;
@@ -51,7 +56,8 @@ const std::vector<std::string>& color_mode_names();
 
 // Throws std::invalid_argument with a message a user understands for an unknown
 // view or color mode or a size out of 16..8192; with a model also for a highlight
-// naming an unknown muscle or a point the muscle does not have.
+// naming an unknown muscle or a point the muscle does not have, and for hide_wraps
+// naming an unknown segment.
 void validate_options(const RenderOptions& options, const Model* model = nullptr);
 
 struct RenderResult {

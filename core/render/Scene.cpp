@@ -28,9 +28,11 @@
 
 #include "reconsim/io/ParseError.h"
 #include "reconsim/model/MusclePath.h"
+#include "reconsim/model/WrapPath.h"
 #include "reconsim/render/BoneGeometry.h"
 #include "reconsim/render/GeometrySearch.h"
 #include "reconsim/render/Highlight.h"
+#include "reconsim/render/WrapGeometry.h"
 
 namespace reconsim::render {
 
@@ -45,6 +47,14 @@ constexpr double kMarkerColor[3] = {0.55, 1.00, 0.10};
 constexpr double kFrameLength = 0.07;      // m: segment frame axes
 constexpr double kJointAxisLength = 0.12;  // m: joint rotation axes
 constexpr double kFloorSpacing = 0.05;     // m: floor grid
+// Wrap surfaces: OpenSim's cyan, half transparent, so the bone and the path behind
+// show through; an inactive one (skipped by every path) as a faint gray wireframe.
+constexpr double kWrapColor[3] = {0.10, 0.85, 0.95};
+constexpr double kWrapOpacity = 0.45;
+constexpr double kInactiveWrapColor[3] = {0.62, 0.64, 0.66};
+constexpr double kInactiveWrapOpacity = 0.5;
+// A drawn path vertex this close to a path point is that point (metres).
+constexpr double kSamePoint = 1e-9;
 
 unsigned char to_byte(double c) {
   return static_cast<unsigned char>(std::lround(std::clamp(c, 0.0, 1.0) * 255.0));
@@ -77,15 +87,31 @@ struct ModelScene::Impl {
   std::vector<vtkSmartPointer<vtkMatrix4x4>> segment_matrices;
   std::vector<vtkSmartPointer<vtkActor>> bone_actors;
 
-  // Muscles: one polyline per muscle through its active points; the vtkPoints hold
-  // every path point (inactive ones too) so a pose change never resizes them.
+  // Muscles: one polyline per muscle, as muscle_path_polyline() draws it (WrapPath.h):
+  // through its active points and along the arcs of the wraps it touches. The
+  // vtkPoints hold every path point first (inactive ones too, so that their indices
+  // are the points'), then the arcs' points; the lines cell is rebuilt only when the
+  // drawn vertices change.
   struct MusclePaths {
     vtkSmartPointer<vtkPolyData> data;
     vtkSmartPointer<vtkActor> actor;
-    std::vector<char> active;  // per point, as the lines cell was last built
+    std::vector<char> active;  // per path point
+    std::vector<vtkIdType> line;  // the lines cell as last built
     std::size_t point_count = 0;
   };
   std::vector<MusclePaths> muscles;
+  // Scratch for update_muscles (no allocation per pose once grown).
+  std::vector<Eigen::Vector3d> path_root, polyline, arc_points;
+  std::vector<vtkIdType> line_ids;
+
+  // Wrap surfaces: one actor per object, its mesh made in the wrap frame and placed
+  // by its own matrix (segment placement times the object's frame).
+  struct DrawnWrap {
+    vtkSmartPointer<vtkActor> actor;
+    vtkSmartPointer<vtkMatrix4x4> matrix;
+  };
+  std::vector<DrawnWrap> wraps;
+  std::vector<WrapObject> drawn_wrap_objects;  // as the meshes were made
 
   // Path points: one glyph set for all muscles; masked when inactive or hidden.
   vtkSmartPointer<vtkPolyData> point_data;
@@ -119,6 +145,8 @@ struct ModelScene::Impl {
   void build_bones(const Model& model, const std::string& model_folder);
   void add_bone_actor(vtkPolyData* surface, int segment);
   void build_muscles(const Model& model);
+  void build_wraps(const Model& model);
+  void update_wraps(const Model& model, const State& state);
   void build_frames(const Model& model);
   void build_markers(const Model& model);
   void update_markers(const Model& model, const State& state);
@@ -148,6 +176,7 @@ ModelScene::ModelScene(const Model& model, const std::string& model_folder,
 
   s.build_bones(model, model_folder);
   s.build_muscles(model);
+  s.build_wraps(model);
   s.build_frames(model);
   s.build_markers(model);
   s.build_legend();
@@ -292,6 +321,77 @@ void ModelScene::Impl::build_muscles(const Model& model) {
   point_actor = vtkSmartPointer<vtkActor>::New();
   point_actor->SetMapper(glyphs);
   renderer->AddActor(point_actor);
+}
+
+void ModelScene::Impl::build_wraps(const Model& model) {
+  for (DrawnWrap& w : wraps) renderer->RemoveActor(w.actor);
+  wraps.clear();
+  drawn_wrap_objects = model.wrap_objects;
+  for (const WrapObject& object : model.wrap_objects) {
+    DrawnWrap w;
+    w.matrix = vtkSmartPointer<vtkMatrix4x4>::New();
+    vtkNew<vtkPolyDataMapper> mapper;
+    // An inactive object's wireframe: fewer facets, so it reads as a cage.
+    mapper->SetInputData(wrap_surface(object, object.active ? 48 : 20));
+    mapper->ScalarVisibilityOff();
+    w.actor = vtkSmartPointer<vtkActor>::New();
+    w.actor->SetMapper(mapper);
+    w.actor->SetUserMatrix(w.matrix);
+    w.actor->PickableOff();
+    vtkProperty* p = w.actor->GetProperty();
+    if (object.active) {
+      p->SetColor(kWrapColor[0], kWrapColor[1], kWrapColor[2]);
+      p->SetOpacity(kWrapOpacity);
+      p->SetSpecular(0.3);
+      p->SetSpecularPower(30);
+      p->SetAmbient(0.15);
+    } else {
+      p->SetColor(kInactiveWrapColor[0], kInactiveWrapColor[1], kInactiveWrapColor[2]);
+      p->SetOpacity(kInactiveWrapOpacity);
+      p->SetRepresentationToWireframe();
+      p->SetLineWidth(1);
+      p->LightingOff();
+    }
+    renderer->AddActor(w.actor);
+    wraps.push_back(w);
+  }
+  // Translucent surfaces over each other and over the paths: sorted per pixel.
+  renderer->SetUseDepthPeeling(!wraps.empty());
+  renderer->SetMaximumNumberOfPeels(6);
+  renderer->SetOcclusionRatio(0.0);
+}
+
+void ModelScene::Impl::update_wraps(const Model& model, const State& state) {
+  // An edit of a wrap (its size, shape, activity or the set) makes its mesh anew;
+  // a move of its segment or of its frame only moves its matrix.
+  if (model.wrap_objects.size() != drawn_wrap_objects.size()) {
+    build_wraps(model);
+  } else {
+    for (std::size_t k = 0; k < model.wrap_objects.size(); ++k) {
+      const WrapObject& now = model.wrap_objects[k];
+      const WrapObject& drawn = drawn_wrap_objects[k];
+      if (now.shape != drawn.shape || now.radius != drawn.radius || now.length != drawn.length ||
+          now.dimensions != drawn.dimensions || now.inner_radius != drawn.inner_radius ||
+          now.outer_radius != drawn.outer_radius || now.active != drawn.active) {
+        build_wraps(model);
+        break;
+      }
+    }
+  }
+  std::vector<char> hidden_segment(model.segments.size(), 0);
+  for (const std::string& name : options.hide_wraps) {
+    const int segment = model.find_segment(name);
+    if (segment >= 0) hidden_segment[segment] = 1;
+  }
+  for (std::size_t k = 0; k < wraps.size(); ++k) {
+    const WrapObject& object = model.wrap_objects[k];
+    const bool on_hidden_segment = object.segment >= 0 &&
+                                   static_cast<std::size_t>(object.segment) < hidden_segment.size() &&
+                                   hidden_segment[object.segment];
+    wraps[k].actor->SetVisibility(options.show_wraps && object.visible && !on_hidden_segment);
+    set_matrix(wraps[k].matrix, wrap_to_root(object, state));
+    wraps[k].actor->Modified();
+  }
 }
 
 void ModelScene::Impl::build_frames(const Model& model) {
@@ -462,6 +562,8 @@ void ModelScene::set_options(const RenderOptions& options) {
   s.options.show_frames = options.show_frames;
   s.options.show_joint_axes = options.show_joint_axes;
   s.options.show_floor = options.show_floor;
+  s.options.show_wraps = options.show_wraps;
+  s.options.hide_wraps = options.hide_wraps;
   s.view = parse_view(options.view);
   s.color_mode = parse_color_mode(options.color_by);
   s.highlight_dirty = true;
@@ -538,6 +640,7 @@ void ModelScene::update(const Model& model, const State& state) {
 
   if (!same_structure) s.build_muscles(model);
   s.update_muscles(model, state);
+  s.update_wraps(model, state);
 
   // Frames and joint axes.
   if (s.options.show_frames) {
@@ -608,33 +711,62 @@ void ModelScene::Impl::update_muscles(const Model& model, const State& state) {
   for (std::size_t i = 0; i < model.muscles.size(); ++i) {
     const Muscle& muscle = model.muscles[i];
     MusclePaths& m = muscles[i];
-    vtkPoints* points = m.data->GetPoints();
-    bool active_changed = m.active.size() != muscle.points.size();
-    m.active.resize(muscle.points.size());
-    for (std::size_t k = 0; k < muscle.points.size(); ++k) {
+    const std::size_t n = muscle.points.size();
+    m.active.resize(n);
+    path_root.resize(n);
+    bool all_placed = true;
+    for (std::size_t k = 0; k < n; ++k) {
       const PathPoint& point = muscle.points[k];
       const bool valid = point.segment >= 0 &&
                          static_cast<std::size_t>(point.segment) < state.segment_to_root.size();
-      const Eigen::Vector3d x = valid ? point_in_root(point, state) : point.position;
-      points->SetPoint(static_cast<vtkIdType>(k), x.data());
-      glyph_points->SetPoint(point_offset[i] + static_cast<vtkIdType>(k), x.data());
-      const char active = valid && is_point_active(point, state) ? 1 : 0;
-      if (m.active[k] != active) active_changed = true;
-      m.active[k] = active;
+      all_placed &= valid;
+      path_root[k] = valid ? point_in_root(point, state) : point.position;
+      glyph_points->SetPoint(point_offset[i] + static_cast<vtkIdType>(k), path_root[k].data());
+      m.active[k] = valid && is_point_active(point, state) ? 1 : 0;
+    }
+    // The drawn path. A point on a segment the state does not place (an edit being
+    // previewed) leaves it straight through the points that are placed.
+    polyline.clear();
+    if (all_placed) {
+      muscle_path_polyline(model, static_cast<int>(i), state, polyline);
+    } else {
+      for (std::size_t k = 0; k < n; ++k) {
+        if (m.active[k]) polyline.push_back(path_root[k]);
+      }
+    }
+    // Each vertex that is the next active path point takes that point's index; the
+    // others (the arcs) follow the path points.
+    line_ids.clear();
+    arc_points.clear();
+    std::size_t next = 0;
+    for (const Eigen::Vector3d& x : polyline) {
+      std::size_t k = next;
+      while (k < n && !m.active[k]) ++k;
+      if (k < n && (x - path_root[k]).norm() <= kSamePoint) {
+        line_ids.push_back(static_cast<vtkIdType>(k));
+        next = k + 1;
+      } else {
+        line_ids.push_back(static_cast<vtkIdType>(n + arc_points.size()));
+        arc_points.push_back(x);
+      }
+    }
+    vtkPoints* points = m.data->GetPoints();
+    const vtkIdType total = static_cast<vtkIdType>(n + arc_points.size());
+    if (points->GetNumberOfPoints() != total) points->SetNumberOfPoints(total);
+    for (std::size_t k = 0; k < n; ++k) {
+      points->SetPoint(static_cast<vtkIdType>(k), path_root[k].data());
+    }
+    for (std::size_t k = 0; k < arc_points.size(); ++k) {
+      points->SetPoint(static_cast<vtkIdType>(n + k), arc_points[k].data());
     }
     points->Modified();
-    if (active_changed) {
-      // The polyline skips inactive via points; rebuilt only when the set changes.
+    if (line_ids != m.line) {
       vtkNew<vtkCellArray> lines;
-      vtkIdType count = 0;
-      for (char a : m.active) count += a;
-      if (count >= 2) {
-        lines->InsertNextCell(count);
-        for (std::size_t k = 0; k < m.active.size(); ++k) {
-          if (m.active[k]) lines->InsertCellPoint(static_cast<vtkIdType>(k));
-        }
+      if (line_ids.size() >= 2) {
+        lines->InsertNextCell(static_cast<vtkIdType>(line_ids.size()), line_ids.data());
       }
       m.data->SetLines(lines);
+      m.line = line_ids;
     }
 
     bool highlighted = false;
@@ -735,11 +867,20 @@ bool ModelScene::Impl::compute_bounds(double bounds[6]) const {
   for (vtkActor* actor : bone_actors) {
     if (actor->GetVisibility()) add(actor->GetBounds());
   }
+  // Every path point (inactive ones too, so the camera does not jump as they come
+  // and go), the drawn paths and the wraps shown.
+  if (point_data && point_data->GetNumberOfPoints() > 0) {
+    point_data->ComputeBounds();
+    add(point_data->GetBounds());
+  }
   for (const MusclePaths& m : muscles) {
     if (m.data->GetNumberOfPoints() > 0) {
       m.data->ComputeBounds();
       add(m.data->GetBounds());
     }
+  }
+  for (const DrawnWrap& w : wraps) {
+    if (w.actor->GetVisibility()) add(w.actor->GetBounds());
   }
   if (lo[0] > hi[0]) return false;
   for (int i = 0; i < 3; ++i) {
@@ -765,6 +906,11 @@ int ModelScene::loaded_bone_count() const {
 vtkActor* ModelScene::muscle_actor(int muscle) const {
   if (muscle < 0 || static_cast<std::size_t>(muscle) >= impl_->muscles.size()) return nullptr;
   return impl_->muscles[muscle].actor;
+}
+
+vtkActor* ModelScene::wrap_actor(int object) const {
+  if (object < 0 || static_cast<std::size_t>(object) >= impl_->wraps.size()) return nullptr;
+  return impl_->wraps[object].actor;
 }
 
 }  // namespace reconsim::render

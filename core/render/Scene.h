@@ -1,9 +1,11 @@
 // The VTK scene of a model: bones placed by the segment transforms, muscle paths
-// colored by a chosen mode, path points, frames, joint axes and a floor grid.
+// (along the arcs of the wraps they touch) colored by a chosen mode, path points,
+// wrap surfaces, frames, joint axes and a floor grid.
 //
 // Geometry is read and uploaded once, at construction; update() for a new pose
 // changes only actor matrices, the muscle paths' point coordinates (in place, in
-// their vtkPoints) and colors, so a slider drag or an animation frame is cheap.
+// their vtkPoints) and colors, so a slider drag or an animation frame is cheap. A
+// wrap object's mesh is made again only when its shape, sizes or activity change.
 #pragma once
 
 #include <memory>
@@ -59,13 +61,16 @@ class ModelScene {
   vtkRenderer* renderer() const;
   const std::vector<std::string>& warnings() const;
   int loaded_bone_count() const;
-  // Bones and muscle paths in the root frame as placed by the last update()
-  // (xmin, xmax, ymin, ymax, zmin, zmax); the floor is left out.
+  // Bones, muscle paths and the wraps shown, in the root frame as placed by the last
+  // update() (xmin, xmax, ymin, ymax, zmin, zmax); the floor is left out.
   void model_bounds(double bounds[6]) const;
   // The actor of a muscle's path (for tests and picking); nullptr when out of range.
   // Hiding it (SetVisibility(false)) hides the muscle's path points too from the
   // next update(), and survives a rebuild for an edited model.
   vtkActor* muscle_actor(int muscle) const;
+  // The actor of a wrap object's surface (Model::wrap_objects order; for tests);
+  // nullptr when out of range. Its visibility follows the options at each update().
+  vtkActor* wrap_actor(int object) const;
 
  private:
   struct Impl;

@@ -28,6 +28,7 @@
 #include "CoordinatePanel.h"
 #include "reconsim/model/MusclePath.h"
 #include "reconsim/model/Units.h"
+#include "reconsim/model/WrapPath.h"
 #include "reconsim/sdk/ModelSession.h"
 #include "reconsim/render/Scene.h"
 
@@ -74,7 +75,7 @@ ViewerWidget::ViewerWidget(sdk::ModelSession* session, QWidget* parent)
   rebuildScene();
 }
 
-// Camera preset, wireframe, colors, the groups shown, Screenshot.
+// Camera preset, wireframe, colors, the groups shown, the wraps shown, Screenshot.
 QToolBar* ViewerWidget::buildToolBar() {
   auto* bar = new QToolBar(this);
   viewBox_ = new QComboBox(bar);
@@ -98,6 +99,14 @@ QToolBar* ViewerWidget::buildToolBar() {
   groupMenu_ = new QMenu(groups);
   groups->setMenu(groupMenu_);
   bar->addWidget(groups);
+  wrapButton_ = new QToolButton(bar);
+  wrapButton_->setObjectName(QStringLiteral("wraps"));
+  wrapButton_->setText(tr("Wraps"));
+  wrapButton_->setToolTip(tr("Show or hide the wrap surfaces, all or per segment"));
+  wrapButton_->setPopupMode(QToolButton::InstantPopup);
+  wrapMenu_ = new QMenu(wrapButton_);
+  wrapButton_->setMenu(wrapMenu_);
+  bar->addWidget(wrapButton_);
   bar->addAction(tr("Screenshot..."), this, [this] {
     const QString file = QFileDialog::getSaveFileName(
         this, tr("Save screenshot"), QStringLiteral("view.png"), tr("PNG images (*.png)"));
@@ -193,6 +202,10 @@ void ViewerWidget::onModelChanged(const sdk::ModelChange& change) {
     rebuildScene();
     return;
   }
+  // An edit may add or move wrap objects: the segments listed follow.
+  rebuildWrapMenu();
+  applyWrapOptions();
+  if (scene_) scene_->set_options(options_);
   // A coordinate change (SetCoordinate) moves only its value: the sliders stay
   // (one of them may be the sender, in the middle of its release).
   coordinates_->showPose();
@@ -209,6 +222,7 @@ void ViewerWidget::rebuildScene() {
   scene_.reset();
   coordinates_->rebuild();
   rebuildGroupMenu();
+  rebuildWrapMenu();
   if (!session_->hasModel()) {
     showEmpty(true);
     render();
@@ -216,6 +230,7 @@ void ViewerWidget::rebuildScene() {
   }
   showEmpty(false);
   options_.highlight.clear();
+  applyWrapOptions();
   try {
     scene_ = std::make_unique<render::ModelScene>(session_->model(),
                                                   session_->modelFolder().toStdString(), options_);
@@ -393,6 +408,79 @@ void ViewerWidget::setGroupVisible(const QString& group, bool visible) {
   refresh();
 }
 
+void ViewerWidget::rebuildWrapMenu() {
+  wrapMenu_->clear();
+  // The segments that hold wraps, in model order, with how many.
+  std::vector<std::pair<QString, int>> segments;
+  if (session_->hasModel()) {
+    const Model& model = session_->model();
+    std::vector<int> count(model.segments.size(), 0);
+    for (const WrapObject& w : model.wrap_objects) {
+      if (w.segment >= 0 && w.segment < static_cast<int>(count.size())) ++count[w.segment];
+    }
+    for (std::size_t s = 0; s < count.size(); ++s) {
+      if (count[s] > 0) segments.emplace_back(QString::fromStdString(model.segments[s].name), count[s]);
+    }
+  }
+  wrapButton_->setEnabled(!segments.empty());
+  if (segments.empty()) return;
+  QAction* all = wrapMenu_->addAction(tr("Show wraps"));
+  all->setObjectName(QStringLiteral("showWraps"));
+  all->setCheckable(true);
+  all->setChecked(wrapsShown_);
+  connect(all, &QAction::toggled, this, [this](bool on) { setWrapsVisible(on); });
+  wrapMenu_->addSeparator();
+  for (const auto& [name, n] : segments) {
+    QAction* a = wrapMenu_->addAction(tr("%1 (%2)").arg(name).arg(n));
+    a->setCheckable(true);
+    a->setChecked(!hiddenWrapSegments_.contains(name));
+    a->setEnabled(wrapsShown_);
+    const QString segment = name;
+    connect(a, &QAction::toggled, this,
+            [this, segment](bool on) { setSegmentWrapsVisible(segment, on); });
+  }
+}
+
+void ViewerWidget::applyWrapOptions() {
+  // Only segments the model has: a name kept from another model would be refused.
+  options_.show_wraps = wrapsShown_;
+  options_.hide_wraps.clear();
+  if (!session_->hasModel()) return;
+  for (const Segment& segment : session_->model().segments) {
+    if (hiddenWrapSegments_.contains(QString::fromStdString(segment.name))) {
+      options_.hide_wraps.push_back(segment.name);
+    }
+  }
+}
+
+void ViewerWidget::setWrapsVisible(bool visible) {
+  wrapsShown_ = visible;
+  rebuildWrapMenu();
+  applyWrapOptions();
+  if (scene_) scene_->set_options(options_);
+  refresh();
+}
+
+void ViewerWidget::setSegmentWrapsVisible(const QString& segment, bool visible) {
+  if (visible) {
+    hiddenWrapSegments_.remove(segment);
+  } else {
+    hiddenWrapSegments_.insert(segment);
+  }
+  applyWrapOptions();
+  if (scene_) scene_->set_options(options_);
+  refresh();
+}
+
+int ViewerWidget::shownWrapCount() const {
+  if (!scene_ || !session_->hasModel()) return 0;
+  int shown = 0;
+  for (int k = 0; k < static_cast<int>(session_->model().wrap_objects.size()); ++k) {
+    if (vtkActor* actor = scene_->wrap_actor(k)) shown += actor->GetVisibility() ? 1 : 0;
+  }
+  return shown;
+}
+
 void ViewerWidget::applyVisibility() {
   // ModelScene draws every muscle; a muscle is hidden when all its groups are
   // (a muscle of two groups stays while one of them is shown).
@@ -422,7 +510,11 @@ bool ViewerWidget::pointOnScreen(int muscle, int point, QPointF* where) const {
   if (muscle < 0 || muscle >= static_cast<int>(model.muscles.size())) return false;
   const Muscle& mu = model.muscles[muscle];
   if (point < 0 || point >= static_cast<int>(mu.points.size())) return false;
-  const Eigen::Vector3d x = point_in_root(model, mu.points[point], session_->state());
+  return worldOnScreen(point_in_root(model, mu.points[point], session_->state()), where);
+}
+
+bool ViewerWidget::worldOnScreen(const Eigen::Vector3d& x, QPointF* where) const {
+  if (!scene_) return false;
   vtkRenderer* renderer = scene_->renderer();
   renderer->SetWorldPoint(x.x(), x.y(), x.z(), 1.0);
   renderer->WorldToDisplay();
@@ -446,12 +538,11 @@ bool ViewerWidget::pickAt(const QPoint& position) {
   const State& state = session_->state();
   int bestMuscle = -1, bestPoint = -1;
   double best = kPickRadius, bestPointDistance = kPickRadius;
+  std::vector<Eigen::Vector3d> drawn;
   for (int m = 0; m < static_cast<int>(model.muscles.size()); ++m) {
     vtkActor* actor = scene_->muscle_actor(m);
     if (actor && !actor->GetVisibility()) continue;
     const Muscle& mu = model.muscles[m];
-    QPointF previous;
-    bool havePrevious = false;
     for (int k = 0; k < static_cast<int>(mu.points.size()); ++k) {
       if (!is_point_active(mu.points[k], state)) continue;
       QPointF p;
@@ -463,7 +554,19 @@ bool ViewerWidget::pickAt(const QPoint& position) {
         bestPoint = k;
         best = -1;  // a path point wins over any line
       }
-      if (havePrevious && best >= 0) {
+    }
+    if (best < 0) continue;
+    // The line as drawn: along the arcs of the wraps it touches.
+    muscle_path_polyline(model, m, state, drawn);
+    QPointF previous;
+    bool havePrevious = false;
+    for (const Eigen::Vector3d& x : drawn) {
+      QPointF p;
+      if (!worldOnScreen(x, &p)) {
+        havePrevious = false;
+        continue;
+      }
+      if (havePrevious) {
         const double toLine = distanceToSegment(position, previous, p);
         if (toLine < best) {
           best = toLine;

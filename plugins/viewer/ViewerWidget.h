@@ -1,7 +1,8 @@
 // The viewer's window: the VTK scene of the session's model in a
 // QVTKOpenGLNativeWidget (rotate with the left button, pan with the middle or
 // shift-left, zoom with the wheel or right button), a tool bar (camera preset,
-// shaded or wireframe, color mode, muscle groups, screenshot) and the
+// shaded or wireframe, color mode, muscle groups, wrap surfaces per segment,
+// screenshot) and the
 // coordinate sliders. A click without a drag picks the nearest muscle or path
 // point on the screen and makes it the session's selection. A selected path point
 // carries a handle (a 3D cursor): dragging it previews the muscle's new path, and
@@ -25,6 +26,7 @@ class QComboBox;
 class QCheckBox;
 class QMenu;
 class QToolBar;
+class QToolButton;
 class QVTKOpenGLNativeWidget;
 class vtkGenericOpenGLRenderWindow;
 class vtkHandleWidget;
@@ -68,6 +70,12 @@ class ViewerWidget : public QWidget {
   // pixels, and makes it the selection; false when nothing is near.
   bool pickAt(const QPoint& position);
   void setGroupVisible(const QString& group, bool visible);
+  // The wrap surfaces: all of them, and those of one segment (by name); a segment's
+  // stay hidden while it is hidden, whatever the first says.
+  Q_INVOKABLE void setWrapsVisible(bool visible);
+  Q_INVOKABLE void setSegmentWrapsVisible(const QString& segment, bool visible);
+  // How many wrap surfaces are drawn now (for tests).
+  Q_INVOKABLE int shownWrapCount() const;
   // Whether the path point handle is shown (a path point is selected), and where
   // its centre is drawn in widget coordinates ((-1, -1) when it is not shown).
   Q_INVOKABLE bool handleShown() const;
@@ -95,6 +103,10 @@ class ViewerWidget : public QWidget {
   void applyVisibility();
   void render();
   void rebuildGroupMenu();
+  void rebuildWrapMenu();  // one entry per segment that holds wraps
+  void applyWrapOptions();  // the shown wraps into options_, for the current model
+  // Where a root-frame point is drawn, in widget coordinates; false off screen.
+  bool worldOnScreen(const Eigen::Vector3d& x, QPointF* where) const;
   void stepHeldKeys();
   bool handleKey(QKeyEvent* event, bool pressed);
   // The handle on the selected path point (placed for the session's pose).
@@ -118,6 +130,10 @@ class ViewerWidget : public QWidget {
   QCheckBox* wireframeBox_;
   QMenu* groupMenu_;
   QSet<QString> hiddenGroups_;
+  QToolButton* wrapButton_;
+  QMenu* wrapMenu_;
+  bool wrapsShown_ = true;
+  QSet<QString> hiddenWrapSegments_;
   QPoint pressPosition_;
   bool viewFitted_ = false;
   // Keys held down: coordinate -> direction (+1, -1); stepped by a timer.

@@ -19,8 +19,9 @@ namespace {
 
 // How rs.render and rs.animate draw (docs/glossary.md).
 const std::vector<std::string> kPictureKeys = {
-    "view",       "width",       "height",      "color_by",   "highlight",       "wireframe",
-    "show_bones", "show_points", "show_frames", "show_floor", "show_joint_axes", "geometry_path"};
+    "view",       "width",       "height",     "color_by",        "highlight",
+    "wireframe",  "show_bones",  "show_points", "show_frames",    "show_floor",
+    "show_joint_axes", "show_wraps", "hide_wraps", "geometry_path"};
 
 std::vector<std::string> with(std::vector<std::string> keys, const std::vector<std::string>& more) {
   keys.insert(keys.end(), more.begin(), more.end());
@@ -40,6 +41,8 @@ RenderOptions picture_options(lua_State* L, const LuaArgumentTable& args) {
   o.show_frames = args.boolean("show_frames", o.show_frames);
   o.show_floor = args.boolean("show_floor", o.show_floor);
   o.show_joint_axes = args.boolean("show_joint_axes", o.show_joint_axes);
+  o.show_wraps = args.boolean("show_wraps", o.show_wraps);
+  o.hide_wraps = args.strings("hide_wraps");
   for (const std::string& folder : args.strings("geometry_path")) {
     o.geometry_path.push_back(lua_readable_path(L, folder));
   }
