@@ -11,6 +11,8 @@
 #include <QProcess>
 #include <QSlider>
 #include <QTableWidget>
+#include <QToolButton>
+#include <QMenu>
 #include <QUndoStack>
 #include <cmath>
 #include <iostream>
@@ -234,6 +236,61 @@ class HostTest : public QObject {
     QCOMPARE(back.muscles.size(), std::size_t{92});
     QVERIFY(back.find_muscle("soleus_r") >= 0);
     QVERIFY(QFileInfo::exists(gait));
+  }
+
+  void arm26WrapsShowAndHidePerSegment() {
+    // arm26's four wrap surfaces are drawn (three on the humerus, one on the
+    // shoulder's base); the viewer's Wraps menu hides a segment's, or all.
+    const QString arm = QStringLiteral(RECONSIM_SHARED_DATA_DIR) +
+                        QStringLiteral("/opensim-models/arm26.osim");
+    if (!QFileInfo::exists(arm)) QSKIP("the OpenSim models are absent");
+    DocumentSession* d = window_->openModel(arm);
+    QVERIFY2(d, qPrintable(window_->lastError()));
+    QCOMPARE(d->model().wrap_objects.size(), std::size_t{4});
+    window_->resize(1600, 1000);
+    QTest::qWait(300);
+    auto shown = [this] {
+      int n = -1;
+      QMetaObject::invokeMethod(viewer(), "shownWrapCount", Q_RETURN_ARG(int, n));
+      return n;
+    };
+    // The wraps' cyan: green and blue well above red (the background is gray-blue).
+    auto cyanPixels = [this] {
+      const QImage image = frame();
+      int n = 0;
+      for (int y = 0; y < image.height(); y += 2) {
+        for (int x = 0; x < image.width(); x += 2) {
+          const QColor c = image.pixelColor(x, y);
+          n += c.green() > c.red() + 45 && c.blue() > c.red() + 45;
+        }
+      }
+      return n;
+    };
+    QCOMPARE(shown(), 4);
+    const int all = cyanPixels();
+    QVERIFY2(all > 200, qPrintable(QString::number(all)));
+    const QByteArray screenshot = qgetenv("RECONSIM_VIEWER_WRAPS_SCREENSHOT");
+    if (!screenshot.isEmpty()) {
+      QVERIFY(window_->grab().toImage().save(QString::fromLocal8Bit(screenshot)));
+    }
+    auto* button = viewer()->findChild<QToolButton*>(QStringLiteral("wraps"));
+    QVERIFY(button && button->isEnabled() && button->menu());
+    QStringList entries;
+    for (QAction* a : button->menu()->actions()) {
+      if (!a->isSeparator()) entries << a->text();
+    }
+    QCOMPARE(entries, (QStringList{QStringLiteral("Show wraps"), QStringLiteral("base (1)"),
+                                   QStringLiteral("r_humerus (3)")}));
+    QMetaObject::invokeMethod(viewer(), "setSegmentWrapsVisible",
+                              Q_ARG(QString, QStringLiteral("r_humerus")), Q_ARG(bool, false));
+    QCOMPARE(shown(), 1);
+    const int base = cyanPixels();
+    QVERIFY2(base < all, qPrintable(QStringLiteral("%1 of %2").arg(base).arg(all)));
+    QMetaObject::invokeMethod(viewer(), "setWrapsVisible", Q_ARG(bool, false));
+    QCOMPARE(shown(), 0);
+    QVERIFY(cyanPixels() <= base);
+    QMetaObject::invokeMethod(viewer(), "setWrapsVisible", Q_ARG(bool, true));
+    QCOMPARE(shown(), 1);  // the humerus stays hidden
   }
 
   void luaConsoleSeesCurrentModel() {
