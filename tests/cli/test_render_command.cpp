@@ -114,6 +114,10 @@ TEST_F(RenderCommand, BadArgumentsAreClearErrorsAndWriteNothing) {
   EXPECT_NE(err_.find("mood"), std::string::npos) << err_;
   EXPECT_EQ(run_headless("render --highlight NOPE" + out), 1);
   EXPECT_NE(err_.find("NOPE"), std::string::npos) << err_;
+  EXPECT_EQ(run_headless("render --hide-wraps femur,tibai" + out), 1);
+  EXPECT_NE(err_.find("hide_wraps: unknown segment 'tibai' (did you mean 'tibia'?)"),
+            std::string::npos)
+      << err_;
   EXPECT_EQ(run_headless("render --pose knee_angle=45" + out), 1);
   EXPECT_NE(err_.find("knee_angle"), std::string::npos) << err_;
   EXPECT_EQ(run_headless("render --out /nonexistent-folder/x.png"), 1);

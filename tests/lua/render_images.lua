@@ -58,6 +58,12 @@ fails("is not allowed", rs.render, {model = m, file = "/etc/reconsim.png"})
 fails("view", rs.render, {model = m, file = file, view = "sideways"})
 fails("width must be an integer", rs.render, {model = m, file = file, width = "wide"})
 fails("NOPE", rs.render, {model = m, file = file, highlight = {"NOPE"}})
+fails("hide_wraps: unknown segment 'femr'", rs.render,
+      {model = m, file = file, hide_wraps = {"femr"}})
+fails("show_wraps", rs.render, {model = m, file = file, show_wraps = "yes"})
+-- Wrap options the model has segments for draw (the 1990 model has no wraps).
+rs.render{model = m, file = out .. "/no_wraps.png", width = 64, height = 48, show_wraps = false,
+          hide_wraps = {"femur"}}
 fails("unknown coordinate 'elbow'", rs.animate, {model = m, coordinate = "elbow", from = 0, to = 1,
                                                   out = out .. "/elbow"})
 fails("needs from", rs.animate, {model = m, coordinate = "knee_angle", out = out .. "/k"})
