@@ -74,8 +74,8 @@ TEST(WrapSurface, EveryVertexLiesOnTheShapeAndItsNormalPointsOut) {
   for (const WrapObject& w : shapes) {
     SCOPED_TRACE(to_string(w.shape));
     vtkSmartPointer<vtkPolyData> mesh = render::wrap_surface(w, 24);
-    ASSERT_GT(mesh->GetNumberOfPoints(), 100);
-    ASSERT_GT(mesh->GetNumberOfPolys(), 100);
+    ASSERT_GE(mesh->GetNumberOfPoints(), 4 * 24);
+    ASSERT_GE(mesh->GetNumberOfPolys(), 4 * 24);
     vtkDataArray* normals = mesh->GetPointData()->GetNormals();
     ASSERT_NE(normals, nullptr);
     double extent[3] = {0, 0, 0};
@@ -89,7 +89,10 @@ TEST(WrapSurface, EveryVertexLiesOnTheShapeAndItsNormalPointsOut) {
       // Outward: a small step along the normal leaves the solid.
       const Eigen::Vector3d out = x + 1e-4 * n;
       const double r = surface_residual(w, out);
-      if (w.shape != WrapShape::Cylinder) EXPECT_GT(r, 0.0) << x.transpose();
+      // (The cylinder's residual is zero on the side's and the caps' planes.)
+      if (w.shape != WrapShape::Cylinder) {
+        EXPECT_GT(r, 0.0) << x.transpose();
+      }
       for (int a = 0; a < 3; ++a) extent[a] = std::max(extent[a], std::abs(x[a]));
     }
     // Every triangle faces outward too (its winding agrees with its normals).

@@ -4,10 +4,13 @@
 // The wrapped paths come from muscle_path_polyline(), so these baselines follow the
 // wrapping code: regenerate them (baselines/README.md) when it changes.
 #include <gtest/gtest.h>
+#include <vtkActor.h>
 
 #include <cmath>
 #include <filesystem>
 #include <optional>
+#include <vector>
+#include <algorithm>
 
 #include "reconsim/io/ModelReader.h"
 #include "reconsim/render/CameraPresets.h"
@@ -45,14 +48,21 @@ render::RenderOptions wrap_image_options() {
 }
 
 // Draws as render_image does (FXAA, the options' size), the camera along `view`
-// fitted to `bounds`, or to the whole model when bounds is null.
+// fitted to `bounds`, or to the whole model when bounds is null; only the muscles
+// in `muscles` when it is not empty (as the viewer hides a group).
 std::string draw(const std::string& name, const Model& model, const State& pose,
                  const render::RenderOptions& options, render::View view,
-                 const double* bounds = nullptr) {
+                 const double* bounds = nullptr, const std::vector<int>& muscles = {}) {
   const std::string path = render_output_dir() + "/" + name + ".actual.png";
   const State state = render::evaluated_state(model, pose);
   render::ModelScene scene(model, "", options);
   scene.set_antialiasing(true);
+  if (!muscles.empty()) {
+    for (int m = 0; m < static_cast<int>(model.muscles.size()); ++m) {
+      scene.muscle_actor(m)->SetVisibility(
+          std::find(muscles.begin(), muscles.end(), m) != muscles.end());
+    }
+  }
   scene.update(model, state);
   auto window = render::make_offscreen_window(scene.renderer(), options.width, options.height);
   scene.set_view(view);
@@ -75,23 +85,38 @@ TEST(WrapImages, Arm26WithItsWraps) {
 }
 
 TEST(WrapImages, RajagopalRightKneeAt100DegreesWithTheVastiWrapped) {
-  const std::optional<Model> model = shared_model("Rajagopal2016.osim");
+  std::optional<Model> model = shared_model("Rajagopal2016.osim");
   if (!model) GTEST_SKIP() << "Rajagopal2016.osim not found under " << shared_data_dir();
-  ASSERT_GE(model->find_wrap_object("KnExt_at_fem_r"), 0);
+  // The three vasti and the one cylinder they wrap over (the knee's other seven
+  // cylinders and sixty muscles would hide them).
+  const int knee_extensors = model->find_wrap_object("KnExt_at_fem_r");
+  ASSERT_GE(knee_extensors, 0);
+  std::vector<int> vasti;
+  for (const char* name : {"vasint_r", "vaslat_r", "vasmed_r"}) {
+    const int m = model->find_muscle(name);
+    ASSERT_GE(m, 0) << name;
+    ASSERT_EQ(model->muscles[m].wraps.size(), 1u) << name;
+    EXPECT_EQ(model->muscles[m].wraps[0].object, knee_extensors) << name;
+    vasti.push_back(m);
+  }
+  for (int k = 0; k < static_cast<int>(model->wrap_objects.size()); ++k) {
+    model->wrap_objects[k].visible = k == knee_extensors;
+  }
   State pose(*model);
   set_coordinate(*model, pose, "knee_angle_r", 100.0 * M_PI / 180.0);
   render::RenderOptions options = wrap_image_options();
   options.view = "lateral";
-  options.highlight = {"vasint_r", "vaslat_r", "vasmed_r"};
+  // The lines, the surface and the bone are what is compared: no points or markers.
+  options.show_points = false;
   // The camera on the right knee: a box round the tibia's origin (the knee).
   const State state = render::evaluated_state(*model, pose);
   const int tibia = model->find_segment("tibia_r");
   ASSERT_GE(tibia, 0);
   const Eigen::Vector3d knee = state.segment_to_root[tibia].translation;
-  const double bounds[6] = {knee.x() - 0.11, knee.x() + 0.11, knee.y() - 0.09,
-                            knee.y() + 0.11, knee.z() - 0.06, knee.z() + 0.06};
-  const std::string image =
-      draw("rajagopal_knee_wraps", *model, pose, options, render::View::Lateral, bounds);
+  const double bounds[6] = {knee.x() - 0.12, knee.x() + 0.12, knee.y() - 0.12,
+                            knee.y() + 0.16, knee.z() - 0.06, knee.z() + 0.06};
+  const std::string image = draw("rajagopal_knee_wraps", *model, pose, options,
+                                 render::View::Lateral, bounds, vasti);
   EXPECT_TRUE(matches_baseline("rajagopal_knee_wraps", image));
 }
 
