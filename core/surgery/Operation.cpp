@@ -7,6 +7,7 @@
 #include "reconsim/surgery/operations/MuscleOps.h"
 #include "reconsim/surgery/operations/OsteotomyOps.h"
 #include "reconsim/surgery/operations/PathPointOps.h"
+#include "reconsim/surgery/operations/WrapOps.h"
 
 // The dispatch only: each operation's stages are in its family's file
 // (core/surgery/operations/), found by overload on the operation's type.

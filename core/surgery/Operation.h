@@ -6,13 +6,15 @@
 //
 // Units: every number an operation holds is SI (metres, newtons, radians), as the
 // model is. Only the Lua text uses degrees, where the Lua API does: pennation
-// angles, rotational coordinates' range limits and the constants of rotation dofs.
+// angles, rotational coordinates' range limits, the constants of rotation dofs and
+// wrap objects' rotations.
 // Kinematic function knots are written in SI (radians, metres), as stored.
 // Muscles, segments, coordinates, joints and functions are named; point and knot
 // indices are 0-based here and 1-based in Lua.
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -202,8 +204,9 @@ struct RestoreJoint {
 // joint `new_joint` of constants that holds the repositioning
 //   x_segment = R (x_fragment - pivot) + pivot + translation
 // (R: `angle` about `axis` through `pivot`; all in the cut segment's frame, SI: metres,
-// radians). Muscle path points of the cut segment on the moving side of the plane, and the
-// joints whose origin lies on that side, go with the fragment (their numbers unchanged:
+// radians). Muscle path points, markers and wrap objects (by their centre) of the cut
+// segment on the moving side of the plane, and the joints whose origin lies on that
+// side, go with the fragment (their numbers unchanged:
 // the fragment's frame is the segment's frame before the move). Distal is the side of
 // the joints that lead away from the model's root (surgery/Osteotomy.h says how sides
 // are decided). New segment and joint are appended.
@@ -231,12 +234,78 @@ struct Osteotomy {
   bool keep_fiber_lengths = false;
 };
 
+// Wraps. A muscle's wraps name the model's wrap objects (Model::wrap_objects, by
+// name here); the objects themselves are edited in place, never added or removed,
+// so that every muscle's reference to one stays valid.
+
+// Put a wrap object in a muscle's ordered list of wraps, before wrap `index`
+// (0..wrap count; the count appends). `first` and `last` are the 1-based path points
+// it may act between (below 1: the first or the last point; Wrap.h), spanning at
+// least one segment of the path: 1 <= first < last <= point count once the defaults
+// are filled in. A muscle lists each object once.
+// Lua: m:add_wrap("SEMIMEM", {object = "KnExt_at_fem_r", method = "hybrid",
+//        range = {2, 4}, position = 1})
+struct AddMuscleWrap {
+  std::string muscle;
+  std::string object;
+  WrapMethod method = WrapMethod::Hybrid;
+  int first = -1;
+  int last = -1;
+  int index = 0;
+};
+
+// Lua: m:remove_wrap("SEMIMEM", "KnExt_at_fem_r")
+struct RemoveMuscleWrap {
+  std::string muscle;
+  std::string object;
+};
+
+// A wrap object's sizes (metres): only those its shape has (sphere: radius; cylinder:
+// radius, length; ellipsoid: dimensions; torus: inner_radius, outer_radius), each
+// finite and > 0 (wrap_object_problem, Wrap.h). Those left empty stay.
+// Lua: m:set_wrap_size("KnExt_at_fem_r", {radius = 0.03, length = 0.1})
+struct SetWrapSize {
+  std::string object;
+  std::optional<double> radius;
+  std::optional<double> length;
+  std::optional<Eigen::Vector3d> dimensions;
+  std::optional<double> inner_radius;
+  std::optional<double> outer_radius;
+};
+
+// Where a wrap object sits: its segment (the numbers are kept, now in the new
+// segment's frame, as SetPointSegment does for a point), its translation (metres)
+// and its body-fixed x-y-z rotation (radians; degrees in Lua). Those left empty stay.
+// Lua: m:set_wrap_placement("KnExt_at_fem_r", {segment = "femur_r",
+//        translation = {x, y, z}, rotation = {a, b, c}})
+struct SetWrapPlacement {
+  std::string object;
+  std::optional<std::string> segment;
+  std::optional<Eigen::Vector3d> translation;
+  std::optional<Eigen::Vector3d> rotation;
+};
+
+// The side a path must pass on, in OpenSim's or SIMM's spelling (parse_wrap_quadrant).
+// Lua: m:set_wrap_quadrant("KnExt_at_fem_r", "-y")
+struct SetWrapQuadrant {
+  std::string object;
+  std::string quadrant;
+};
+
+// An inactive object is skipped by every path.
+// Lua: m:set_wrap_active("KnExt_at_fem_r", false)
+struct SetWrapActive {
+  std::string object;
+  bool active = true;
+};
+
 using Operation =
     std::variant<SetMuscleParameter, ChangeTendonLength, ChangeFiberLength, Tenotomy,
                  AddPathPoint, MovePathPoint, DeletePathPoint, SetPointSegment, SetPointRange,
                  ClearPointRange, TendonTransfer, RestoreMuscle, MoveFunctionPoint,
                  AddFunctionPoint, DeleteFunctionPoint, SetJointConstant, SetJointAxis,
-                 SetCoordinate, RemoveMuscle, RestoreJoint, Osteotomy>;
+                 SetCoordinate, RemoveMuscle, RestoreJoint, Osteotomy, AddMuscleWrap,
+                 RemoveMuscleWrap, SetWrapSize, SetWrapPlacement, SetWrapQuadrant, SetWrapActive>;
 
 // Throws std::invalid_argument with a message for the user when `op` cannot be
 // applied to `model` (`original` is needed by RestoreMuscle and RestoreJoint).
@@ -254,9 +323,10 @@ void apply_operation(Model& model, const Model& original, const Operation& op,
 // RestoreJoint changes a joint and its functions; `index` is that joint). Model: the
 // whole model (an Osteotomy adds a segment and a joint and moves points and joints;
 // `index` is -1). Only Model changes the segments or the number of joints, so a State
-// must be planned again (plan_kinematics) after it.
+// must be planned again (plan_kinematics) after it. WrapObject: one of
+// Model::wrap_objects (`index`), replaced as a whole.
 struct ModelPart {
-  enum class Kind { Muscle, Joint, Function, Coordinate, MuscleList, Kinematics, Model };
+  enum class Kind { Muscle, Joint, Function, Coordinate, MuscleList, Kinematics, Model, WrapObject };
   Kind kind = Kind::Muscle;
   int index = -1;
 };

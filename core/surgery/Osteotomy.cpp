@@ -252,6 +252,11 @@ void apply_osteotomy(Model& model, const Osteotomy& op, const OsteotomyPlan& pla
       ++it;
     }
   }
+  // A wrap surface goes with the fragment that holds its centre (the origin of its
+  // frame), as a bone's landmark would; its numbers stay, as the points' do.
+  for (WrapObject& object : result.wrap_objects) {
+    if (object.segment == plan.segment && moves(object.translation)) object.segment = fragment;
+  }
   result.joints.push_back(osteotomy_joint(op, plan.new_joint, plan.segment, fragment));
   if (op.cut_bones && bone_cutter && !model.segments[plan.segment].bone_files.empty()) {
     if (const std::optional<SegmentBoneCut> cut =

@@ -8,7 +8,8 @@
 // away from the model's root (those the kinematic walk takes from the cut segment)
 // must all lie strictly on one side of the plane: that side is distal. With none (a
 // leaf segment), distal is the side opposite the joint toward the root, which must
-// then not lie on the distal side. Path points exactly on the plane stay.
+// then not lie on the distal side. Path points exactly on the plane stay. A wrap
+// object moves with the side its centre (its frame's origin) lies on.
 #pragma once
 
 #include <Eigen/Core>
@@ -40,10 +41,10 @@ OsteotomyPlan plan_osteotomy(const Model& model, const Osteotomy& op);
 Joint osteotomy_joint(const Osteotomy& op, const std::string& name, int segment, int fragment);
 
 // Applies a planned osteotomy: appends the fragment and its joint, moves the
-// joints and path points of the moving side onto the fragment, and, when the
-// operation asks for it and `bone_cutter` is given, shares the segment's bones
-// cut by the plane between the two (without a cutter the bones stay whole on the
-// fixed segment).
+// joints, path points, markers and wrap objects of the moving side onto the
+// fragment, and, when the operation asks for it and `bone_cutter` is given, shares
+// the segment's bones cut by the plane between the two (without a cutter the bones
+// stay whole on the fixed segment).
 void apply_osteotomy(Model& model, const Osteotomy& op, const OsteotomyPlan& plan,
                      const SegmentBoneCutter& bone_cutter);
 

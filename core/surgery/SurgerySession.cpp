@@ -36,6 +36,7 @@ void SurgerySession::apply(const Operation& op) {
       done.before = Kinematics{current_.joints, current_.functions};
       break;
     case ModelPart::Kind::Model: done.before = current_; break;
+    case ModelPart::Kind::WrapObject: done.before = current_.wrap_objects[part.index]; break;
   }
   apply_operation(current_, original_, op, bone_cutter_);
   done_.push_back(std::move(done));
@@ -68,6 +69,9 @@ void SurgerySession::restore(const Done& done) {
     }
     case ModelPart::Kind::Model:
       current_ = std::get<Model>(done.before);
+      break;
+    case ModelPart::Kind::WrapObject:
+      current_.wrap_objects[done.part.index] = std::get<WrapObject>(done.before);
       break;
   }
 }

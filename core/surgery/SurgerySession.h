@@ -71,7 +71,7 @@ class SurgerySession {
     ModelPart part;
     // What the edit replaced.
     std::variant<Muscle, Joint, KinematicFunction, Coordinate, std::vector<Muscle>, Kinematics,
-                 Model>
+                 Model, WrapObject>
         before;
   };
 

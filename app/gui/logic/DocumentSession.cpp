@@ -35,6 +35,8 @@ sdk::ModelChange toChange(const ModelPart& part) {
       return {Kind::Kinematics, part.index};
     case ModelPart::Kind::Model:  // an osteotomy: new segment and joint, points moved
       return {Kind::Everything, -1};
+    case ModelPart::Kind::WrapObject:  // tools have no finer notice of a wrap object
+      return {Kind::Everything, -1};
   }
   return {};
 }

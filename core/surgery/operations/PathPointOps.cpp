@@ -1,5 +1,7 @@
 #include "reconsim/surgery/operations/PathPointOps.h"
 
+#include "reconsim/surgery/operations/WrapOps.h"
+
 #include <utility>
 #include <vector>
 
@@ -43,6 +45,7 @@ void apply(Model& model, const OperationContext&, const AddPathPoint& op) {
   point.position = op.position;
   point.segment = model.find_segment(op.segment);
   m.points.insert(m.points.begin() + op.index, point);
+  shift_wrap_ranges_for_insertion(m, op.index);  // the wraps keep acting on the same points
   model.muscles[model.find_muscle(op.muscle)] = std::move(m);
 }
 ModelPart part_changed(const Model& model, const AddPathPoint& op) {
@@ -83,10 +86,12 @@ void validate(const Model& model, const OperationContext&, const DeletePathPoint
     fail("deleting point " + std::to_string(op.index + 1) + " of " + op.muscle +
          " would end the path at a point with a range");
   }
+  check_wrap_ranges_for_deletion(model, m, op.index);
 }
 void apply(Model& model, const OperationContext&, const DeletePathPoint& op) {
-  auto& points = model.muscles[model.find_muscle(op.muscle)].points;
-  points.erase(points.begin() + op.index);
+  Muscle& m = model.muscles[model.find_muscle(op.muscle)];
+  m.points.erase(m.points.begin() + op.index);
+  shift_wrap_ranges_for_deletion(m, op.index);
 }
 ModelPart part_changed(const Model& model, const DeletePathPoint& op) {
   return the_muscle(model, op.muscle);
