@@ -24,6 +24,18 @@ int model_markers(lua_State* L);
 int model_marker(lua_State* L);
 int model_marker_position(lua_State* L);
 
+// LuaWrapApi.cpp: wrap objects and muscles' wraps.
+int model_wrap_objects(lua_State* L);
+int model_wrap_object(lua_State* L);
+int model_add_wrap(lua_State* L);
+int model_remove_wrap(lua_State* L);
+int model_set_wrap_size(lua_State* L);
+int model_set_wrap_placement(lua_State* L);
+int model_set_wrap_quadrant(lua_State* L);
+int model_set_wrap_active(lua_State* L);
+int muscle_wraps(lua_State* L);
+int muscle_active_wraps(lua_State* L);
+
 namespace {
 
 // ---- reconsim.* -------------------------------------------------------------
@@ -430,6 +442,8 @@ const luaL_Reg kModelMethods[] = {
     {"markers", protect<model_method<model_markers>>},
     {"marker", protect<model_method<model_marker>>},
     {"marker_position", protect<model_method<model_marker_position>>},
+    {"wrap_objects", protect<model_method<model_wrap_objects>>},
+    {"wrap_object", protect<model_method<model_wrap_object>>},
     {"moment", protect<model_method<model_moment>>},
     {"sweep", protect<model_method<model_sweep>>},
     {"save", protect<model_method<model_save>>},
@@ -459,6 +473,12 @@ const luaL_Reg kModelMethods[] = {
     {"remove_muscle", protect<model_method<model_remove_muscle>>},
     {"restore_joint", protect<model_method<model_restore_joint>>},
     {"osteotomy", protect<model_method<model_osteotomy>>},
+    {"add_wrap", protect<model_method<model_add_wrap>>},
+    {"remove_wrap", protect<model_method<model_remove_wrap>>},
+    {"set_wrap_size", protect<model_method<model_set_wrap_size>>},
+    {"set_wrap_placement", protect<model_method<model_set_wrap_placement>>},
+    {"set_wrap_quadrant", protect<model_method<model_set_wrap_quadrant>>},
+    {"set_wrap_active", protect<model_method<model_set_wrap_active>>},
     {"attach_point_to_bone", protect<model_method<model_attach_point_to_bone>>},
     {"undo", protect<model_method<model_undo>>},
     {"redo", protect<model_method<model_redo>>},
@@ -473,6 +493,8 @@ const luaL_Reg kMuscleMethods[] = {{"length", protect<muscle_method<muscle_lengt
                                    {"passive_force", protect<muscle_method<muscle_passive_force>>},
                                    {"moment_arm", protect<muscle_method<muscle_moment_arm>>},
                                    {"moment", protect<muscle_method<muscle_moment>>},
+                                   {"wraps", protect<muscle_method<muscle_wraps>>},
+                                   {"active_wraps", protect<muscle_method<muscle_active_wraps>>},
                                    {nullptr, nullptr}};
 
 const luaL_Reg kModuleFunctions[] = {{"load_default", protect<load_default>},

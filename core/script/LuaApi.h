@@ -11,7 +11,7 @@ struct lua_State;
 namespace reconsim {
 
 // The semantic version of the Lua API (reconsim.api_version).
-constexpr const char* kLuaApiVersion = "0.5.0";
+constexpr const char* kLuaApiVersion = "0.6.0";
 
 // Pushes the module table. Needs the sandbox of ScriptRunner in the state.
 void open_reconsim_api(lua_State* L);

@@ -23,6 +23,10 @@ const LuaTableKeys kCoreTables[] = {
      {"segment", "point", "normal", "moving", "translate", "rotate", "name", "joint", "bones",
       "keep_fiber_lengths"}},
     {"Model:osteotomy rotate", {"axis", "angle", "pivot"}},
+    // LuaWrapApi.cpp.
+    {"Model:add_wrap", {"object", "method", "range", "position"}},
+    {"Model:set_wrap_size", {"radius", "length", "dimensions", "inner_radius", "outer_radius"}},
+    {"Model:set_wrap_placement", {"segment", "translation", "rotation"}},
     // LuaMotionApi.cpp. `mapping = {COLUMN = {"NAME", scale =, ...}}`: the coordinate
     // first, or named.
     {"rs.motion",

@@ -1,6 +1,6 @@
 -- Run by ctest through `reconsim run`: the API as a script uses it.
 local rs = require("reconsim")
-assert(rs.api_version == "0.5.0")
+assert(rs.api_version == "0.6.0")
 
 local m = rs.load_default()
 assert(#m:muscles() == 44)
