@@ -255,4 +255,76 @@ Operation MuscleEditorLogic::restore() const {
   return RestoreMuscle{muscle().name};
 }
 
+std::array<QString, 4> MuscleEditorLogic::wrapRow(int wrap) const {
+  const MuscleWrap& w = muscle().wraps.at(wrap);
+  const bool known = w.object >= 0 && w.object < static_cast<int>(model_.wrap_objects.size());
+  const QString name = known ? QString::fromStdString(model_.wrap_objects[w.object].name) : tr("?");
+  const QString shape = known ? QString::fromUtf8(to_string(model_.wrap_objects[w.object].shape))
+                              : QString();
+  QString range;
+  if (w.first < 1 && w.last < 1) {
+    range = tr("all");
+  } else {
+    range = (w.first < 1 ? tr("start") : QString::number(w.first)) + QStringLiteral("..") +
+            (w.last < 1 ? tr("end") : QString::number(w.last));
+  }
+  return {name, shape, QString::fromUtf8(to_string(w.method)), range};
+}
+
+std::vector<int> MuscleEditorLogic::wrapObjectsToAdd() const {
+  std::vector<int> objects;
+  for (int o = 0; o < static_cast<int>(model_.wrap_objects.size()); ++o) {
+    const bool listed = std::any_of(muscle().wraps.begin(), muscle().wraps.end(),
+                                    [&](const MuscleWrap& w) { return w.object == o; });
+    if (!listed) objects.push_back(o);
+  }
+  return objects;
+}
+
+std::optional<Operation> MuscleEditorLogic::wrapAddition(int object, int method,
+                                                         const QString& first,
+                                                         const QString& last,
+                                                         QString* error) const {
+  if (object < 0 || object >= static_cast<int>(model_.wrap_objects.size())) {
+    *error = tr("Choose a wrap object to add");
+    return std::nullopt;
+  }
+  // An empty bound is the path's end; otherwise a whole point number.
+  auto bound = [&](const QString& text, int* value) {
+    if (text.trimmed().isEmpty()) {
+      *value = -1;
+      return true;
+    }
+    bool ok = false;
+    *value = text.trimmed().toInt(&ok);
+    return ok;
+  };
+  AddMuscleWrap op;
+  op.muscle = muscle().name;
+  op.object = model_.wrap_objects[object].name;
+  const WrapMethod methods[] = {WrapMethod::Hybrid, WrapMethod::Midpoint, WrapMethod::Axial};
+  op.method = methods[std::clamp(method, 0, 2)];
+  op.index = wrapCount();
+  if (!bound(first, &op.first) || !bound(last, &op.last)) {
+    *error = tr("A range's points are whole numbers (1 is the first point; empty: the end)");
+    return std::nullopt;
+  }
+  try {
+    validate(model_, model_, op);
+  } catch (const std::exception& e) {
+    *error = QString::fromStdString(e.what());
+    return std::nullopt;
+  }
+  return op;
+}
+
+std::optional<Operation> MuscleEditorLogic::wrapRemoval(int wrap, QString* error) const {
+  if (wrap < 0 || wrap >= wrapCount()) {
+    *error = tr("Select a wrap to remove");
+    return std::nullopt;
+  }
+  const int object = muscle().wraps[wrap].object;
+  return RemoveMuscleWrap{muscle().name, model_.wrap_objects.at(object).name};
+}
+
 }  // namespace reconsim::muscle_editor

@@ -1,7 +1,8 @@
 // The muscle editor's logic, without widgets (Slicer's module logic): for one muscle
 // of a model, the texts the editor shows in display units, and the operations its
 // edits become (a typed position, steps, a new or deleted point, a segment, a range,
-// a parameter, attaching a point to its bone), or the reason an edit is refused. The
+// a parameter, attaching a point to its bone, a wrap added or removed), or the reason
+// an edit is refused. The
 // widget shows these and forwards the operations to the session; this class holds no
 // widgets, so it is tested without a window.
 //
@@ -111,6 +112,24 @@ class MuscleEditorLogic {
                                          QString* error) const;
   // Back to the muscle as loaded.
   Operation restore() const;
+
+  // The muscle's wraps, in the order they apply.
+  int wrapCount() const { return static_cast<int>(muscle().wraps.size()); }
+  // The wrap table's row: the object's name, its shape ("cylinder"), the method and
+  // the range ("2..5"; "all" for the whole path, "1..end", "start..4").
+  std::array<QString, 4> wrapRow(int wrap) const;
+  // The model's wrap objects the muscle does not wrap over yet (indices into
+  // Model::wrap_objects), in model order: what "Add wrap" offers.
+  std::vector<int> wrapObjectsToAdd() const;
+  // A new wrap over `object` (an index into Model::wrap_objects, -1 for none chosen)
+  // after the muscle's last, with `method` (0 hybrid, 1 midpoint, 2 axial) and the
+  // typed range's first and last points (1-based; empty for the path's ends).
+  // Nothing, with `error` set, when no object is chosen, a bound is not a whole
+  // number, or the operation is refused (its reason, which the widget shows).
+  std::optional<Operation> wrapAddition(int object, int method, const QString& first,
+                                        const QString& last, QString* error) const;
+  // Removing wrap `wrap` (its row); nothing, with `error` set, when none (-1) is chosen.
+  std::optional<Operation> wrapRemoval(int wrap, QString* error) const;
 
  private:
   const Model& model_;

@@ -33,6 +33,7 @@ MuscleEditorWidget::MuscleEditorWidget(sdk::ModelSession* session, QWidget* pare
   layout->addWidget(buildPointControls());
   layout->addWidget(buildRangeControls());
   layout->addWidget(buildParameterFields());
+  layout->addWidget(buildWrapControls());
   message_ = sdk::newErrorLabel(QStringLiteral("muscleMessage"), this);
   layout->addWidget(message_);
 
@@ -184,6 +185,96 @@ QGroupBox* MuscleEditorWidget::buildParameterFields() {
             [this, i] { commitParameter(i); });
   }
   return parameters;
+}
+
+// The wrap surfaces the path may pass over, in order, and adding or removing one.
+QGroupBox* MuscleEditorWidget::buildWrapControls() {
+  auto* wraps = new QGroupBox(tr("Wraps"), this);
+  auto* grid = new QGridLayout(wraps);
+  wrapTable_ = new QTableWidget(0, 4, wraps);
+  wrapTable_->setObjectName(QStringLiteral("wrapTable"));
+  wrapTable_->setHorizontalHeaderLabels({tr("Wrap object"), tr("Shape"), tr("Method"), tr("Range")});
+  wrapTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  wrapTable_->horizontalHeader()->setStretchLastSection(true);
+  wrapTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  wrapTable_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  wrapTable_->setSelectionMode(QAbstractItemView::SingleSelection);
+  wrapTable_->setMaximumHeight(110);
+  wrapTable_->setToolTip(tr("Lua: muscle:wraps(); the range is of 1-based path points"));
+  grid->addWidget(wrapTable_, 0, 0, 1, 4);
+  wrapObject_ = new QComboBox(wraps);
+  wrapObject_->setObjectName(QStringLiteral("wrapObject"));
+  wrapObject_->setToolTip(tr("A wrap object of the model the muscle does not wrap over yet"));
+  grid->addWidget(wrapObject_, 1, 0, 1, 2);
+  wrapMethod_ = new QComboBox(wraps);
+  wrapMethod_->setObjectName(QStringLiteral("wrapMethod"));
+  wrapMethod_->addItems({QStringLiteral("hybrid"), QStringLiteral("midpoint"),
+                         QStringLiteral("axial")});
+  wrapMethod_->setToolTip(tr("How the path wraps over an ellipsoid (Lua: method)"));
+  grid->addWidget(wrapMethod_, 1, 2, 1, 2);
+  wrapFirst_ = new QLineEdit(wraps);
+  wrapFirst_->setObjectName(QStringLiteral("wrapFirst"));
+  wrapFirst_->setPlaceholderText(tr("first point"));
+  wrapFirst_->setToolTip(tr("The first path point the wrap may act from (empty: the path's start)"));
+  wrapLast_ = new QLineEdit(wraps);
+  wrapLast_->setObjectName(QStringLiteral("wrapLast"));
+  wrapLast_->setPlaceholderText(tr("last point"));
+  wrapLast_->setToolTip(tr("The last path point the wrap may act to (empty: the path's end)"));
+  grid->addWidget(wrapFirst_, 2, 0);
+  grid->addWidget(wrapLast_, 2, 1);
+  auto* add = new QPushButton(tr("Add wrap"), wraps);
+  add->setObjectName(QStringLiteral("addWrap"));
+  add->setToolTip(tr("Lua: m:add_wrap(muscle, {object =, method =, range =})"));
+  auto* remove = new QPushButton(tr("Remove wrap"), wraps);
+  remove->setObjectName(QStringLiteral("removeWrap"));
+  remove->setToolTip(tr("Lua: m:remove_wrap(muscle, object)"));
+  grid->addWidget(add, 2, 2);
+  grid->addWidget(remove, 2, 3);
+  connect(add, &QPushButton::clicked, this, &MuscleEditorWidget::addWrap);
+  connect(remove, &QPushButton::clicked, this, &MuscleEditorWidget::removeWrap);
+  return wraps;
+}
+
+void MuscleEditorWidget::showWraps() {
+  const int m = currentMuscle();
+  wrapObject_->clear();
+  if (m < 0) {
+    wrapTable_->setRowCount(0);
+    return;
+  }
+  const MuscleEditorLogic muscle = logic();
+  wrapTable_->setRowCount(muscle.wrapCount());
+  for (int w = 0; w < muscle.wrapCount(); ++w) {
+    const std::array<QString, 4> row = muscle.wrapRow(w);
+    for (int column = 0; column < 4; ++column) {
+      QTableWidgetItem* item = wrapTable_->item(w, column);
+      if (!item) {
+        item = new QTableWidgetItem;
+        wrapTable_->setItem(w, column, item);
+      }
+      item->setText(row[column]);
+    }
+  }
+  for (int o : muscle.wrapObjectsToAdd()) {
+    wrapObject_->addItem(QString::fromStdString(session_->model().wrap_objects[o].name), o);
+  }
+}
+
+void MuscleEditorWidget::addWrap() {
+  if (currentMuscle() < 0) return;
+  QString error;
+  const int object = wrapObject_->currentIndex() >= 0 ? wrapObject_->currentData().toInt() : -1;
+  const std::optional<Operation> edit =
+      logic().wrapAddition(object, wrapMethod_->currentIndex(), wrapFirst_->text(),
+                           wrapLast_->text(), &error);
+  applyOrShow(edit, error);
+}
+
+void MuscleEditorWidget::removeWrap() {
+  if (currentMuscle() < 0) return;
+  QString error;
+  const std::optional<Operation> edit = logic().wrapRemoval(wrapTable_->currentRow(), &error);
+  applyOrShow(edit, error);
 }
 
 void MuscleEditorWidget::connectChoosers() {
@@ -354,6 +445,7 @@ void MuscleEditorWidget::showMuscle() {
     }
   }
   updating_ = false;
+  showWraps();
   showPointFields();
 }
 

@@ -58,6 +58,7 @@ class MuscleEditorWidget : public QWidget {
   void addStepButtons(QGridLayout* grid, QWidget* group);
   QGroupBox* buildRangeControls();     // the current point's range
   QGroupBox* buildParameterFields();   // peak force, lengths, pennation, activation
+  QGroupBox* buildWrapControls();      // the muscle's wraps, add and remove one
   void connectChoosers();              // menus, table and segment
   void connectSession();
 
@@ -85,6 +86,9 @@ class MuscleEditorWidget : public QWidget {
   void clearRange();
   void commitParameter(int parameter);
   void restoreMuscle();
+  void showWraps();  // the wrap table and the objects that can be added
+  void addWrap();
+  void removeWrap();
 
   sdk::ModelSession* session_;
   QComboBox* groupBox_;
@@ -99,6 +103,11 @@ class MuscleEditorWidget : public QWidget {
   QLineEdit* rangeMax_;
   QLabel* rangeUnit_;
   std::array<QLineEdit*, MuscleEditorLogic::kParameterCount> parameterEdits_{};
+  QTableWidget* wrapTable_;
+  QComboBox* wrapObject_;
+  QComboBox* wrapMethod_;
+  QLineEdit* wrapFirst_;
+  QLineEdit* wrapLast_;
   QLabel* message_;
   int shownMuscle_ = -1;   // the muscle the table shows
   bool updating_ = false;  // filling widgets: their signals are not the user's

@@ -19,3 +19,7 @@ reconsim_tool_logic_test(test_muscle_editor_logic
   SOURCES test_muscle_editor_logic.cpp
           ${PROJECT_SOURCE_DIR}/plugins/muscle_editor/MuscleEditorLogic.cpp
   LIBRARIES reconsim_surgery reconsim_io)
+reconsim_tool_logic_test(test_muscle_editor_wraps
+  SOURCES test_muscle_editor_wraps.cpp
+          ${PROJECT_SOURCE_DIR}/plugins/muscle_editor/MuscleEditorLogic.cpp
+  LIBRARIES reconsim_surgery reconsim_io)
