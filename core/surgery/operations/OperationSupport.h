@@ -1,9 +1,10 @@
 // What the families of operations share (internal to core/surgery): what each
 // stage is given besides the model, the look-ups that fail with a message for the
 // user, and the pieces of a Lua line. Each family (MuscleOps, PathPointOps,
-// FunctionOps, JointOps, OsteotomyOps) holds, for each of its operations, the four
-// stages side by side: validate, apply, the part it changes and its Lua line, so
-// that one operation is read and changed in one place. Operation.cpp dispatches.
+// FunctionOps, JointOps, OsteotomyOps, WrapOps) holds, for each of its operations,
+// the four stages side by side: validate, apply, the part it changes and its Lua
+// line, so that one operation is read and changed in one place. Operation.cpp
+// dispatches.
 #pragma once
 
 #include <Eigen/Core>
