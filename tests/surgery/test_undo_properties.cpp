@@ -1,5 +1,5 @@
 // Property tests of undo, redo and replay: random sequences of random
-// valid operations on the shipped model. Undoing everything gives back exactly the
+// valid operations on the shipped model with wrap surfaces (SurgeryFixture.h). Undoing everything gives back exactly the
 // original model; redoing everything gives exactly the model after the sequence;
 // re-applying the recorded operations to a fresh session reproduces it exactly.
 #include <gtest/gtest.h>
@@ -14,7 +14,7 @@ namespace reconsim {
 namespace {
 
 using test::model_differences;
-using test::shipped_model;
+using test::shipped_model_with_wraps;
 
 class RandomOperations {
  public:
@@ -24,7 +24,7 @@ class RandomOperations {
   Operation next(const Model& model) {
     const Muscle& muscle = pick(model.muscles);
     const int n = static_cast<int>(muscle.points.size());
-    switch (integer(0, 20)) {
+    switch (integer(0, 26)) {
       case 0: {
         const auto p = static_cast<MuscleParameter>(integer(0, kMuscleParameterCount - 1));
         double v = 0;
@@ -131,8 +131,56 @@ class RandomOperations {
         if (coin()) o.new_segment = o.segment + "_cut" + std::to_string(integer(0, 2));
         return o;
       }
-      default:
-        return SetJointAxis{pick(model.joints).name, integer(0, 2), point()};
+      case 20: return SetJointAxis{pick(model.joints).name, integer(0, 2), point()};
+      case 21: {
+        const WrapMethod methods[] = {WrapMethod::Hybrid, WrapMethod::Midpoint, WrapMethod::Axial};
+        return AddMuscleWrap{muscle.name, pick(model.wrap_objects).name, methods[integer(0, 2)],
+                             integer(-1, n), integer(-1, n),
+                             integer(0, static_cast<int>(muscle.wraps.size()))};
+      }
+      case 22:
+        if (muscle.wraps.empty() || coin()) {
+          return RemoveMuscleWrap{muscle.name, pick(model.wrap_objects).name};
+        }
+        return RemoveMuscleWrap{muscle.name, model.wrap_objects[pick(muscle.wraps).object].name};
+      case 23: {
+        const WrapObject& o = pick(model.wrap_objects);
+        SetWrapSize size;
+        size.object = o.name;
+        // Now and then a size of zero, which is refused.
+        auto length = [&] { return integer(0, 9) == 0 ? 0.0 : real(0.005, 0.1); };
+        switch (o.shape) {
+          case WrapShape::Sphere: size.radius = length(); break;
+          case WrapShape::Cylinder:
+            if (coin()) size.radius = length();
+            if (coin() || !size.radius) size.length = length();
+            break;
+          case WrapShape::Ellipsoid: size.dimensions = Eigen::Vector3d(length(), length(), length()); break;
+          case WrapShape::Torus:
+            size.inner_radius = length();
+            if (coin()) size.outer_radius = length();
+            break;
+        }
+        return size;
+      }
+      case 24: {
+        SetWrapPlacement place;
+        place.object = pick(model.wrap_objects).name;
+        if (coin()) place.segment = pick(model.segments).name;
+        if (coin()) place.translation = point() * 0.1;
+        if (coin() || (!place.segment && !place.translation)) {
+          place.rotation = Eigen::Vector3d(real(-1, 1), real(-1, 1), real(-1, 1));
+        }
+        return place;
+      }
+      case 25: {
+        const char* quadrants[] = {"all", "x", "-x", "+y", "-Y", "z", "-z", "none", "w"};
+        return SetWrapQuadrant{pick(model.wrap_objects).name, quadrants[integer(0, 8)]};
+      }
+      default: {
+        const WrapObject& o = pick(model.wrap_objects);
+        return SetWrapActive{o.name, !o.active};
+      }
     }
   }
 
@@ -176,7 +224,7 @@ std::string first_difference(const Model& a, const Model& b) {
 }
 
 TEST(UndoProperties, ThousandRandomSequencesUndoRedoAndReplayExactly) {
-  const Model& original = shipped_model();
+  const Model& original = shipped_model_with_wraps();
   RandomOperations random(20261213);
   int operations = 0;
   for (int sequence = 0; sequence < 1000; ++sequence) {
@@ -226,7 +274,7 @@ TEST(UndoProperties, ThousandRandomSequencesUndoRedoAndReplayExactly) {
 }
 
 TEST(UndoProperties, PartialUndoThenNewOperationsReplayExactly) {
-  const Model& original = shipped_model();
+  const Model& original = shipped_model_with_wraps();
   RandomOperations random(7);
   for (int sequence = 0; sequence < 200; ++sequence) {
     SurgerySession session(original);
@@ -247,7 +295,7 @@ TEST(UndoProperties, EveryKindOfOperationIsExercised) {
   // The generator reaches every alternative of Operation with valid arguments.
   RandomOperations random(99);
   std::vector<int> applied(std::variant_size_v<Operation>, 0);
-  SurgerySession session(shipped_model());
+  SurgerySession session(shipped_model_with_wraps());
   for (int i = 0; i < 3000; ++i) {
     const Operation op = random.next(session.model());
     try {
@@ -258,7 +306,7 @@ TEST(UndoProperties, EveryKindOfOperationIsExercised) {
   }
   for (std::size_t k = 0; k < applied.size(); ++k) EXPECT_GT(applied[k], 0) << "kind " << k;
   while (session.can_undo()) session.undo();
-  EXPECT_EQ(first_difference(session.model(), shipped_model()), "");
+  EXPECT_EQ(first_difference(session.model(), shipped_model_with_wraps()), "");
 }
 
 }  // namespace
