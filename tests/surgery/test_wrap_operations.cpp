@@ -137,6 +137,9 @@ TEST_F(WrapOperations, SizesChangeOnlyThoseGivenAndOnlyThoseTheShapeHas) {
   EXPECT_EQ(object("KneeCylinder").length, 0.12);
   EXPECT_EQ(object("KneeCylinder").radius, 0.025);
   EXPECT_EQ(last_line(), "m:set_wrap_size(\"KneeCylinder\", {length = 0.12})");
+  for (const char* other : {"Trochanter", "TibialPlateau", "PelvicRing"}) {
+    EXPECT_EQ(object(other), before.wrap_objects[before.find_wrap_object(other)]) << other;
+  }
   EXPECT_EQ(part_changed_by(model(), Operation{cylinder}).kind, ModelPart::Kind::WrapObject);
   EXPECT_EQ(part_changed_by(model(), Operation{cylinder}).index,
             model().find_wrap_object("KneeCylinder"));
@@ -162,8 +165,6 @@ TEST_F(WrapOperations, SizesChangeOnlyThoseGivenAndOnlyThoseTheShapeHas) {
   sphere.radius = 0.035;
   session.apply(sphere);
   EXPECT_EQ(object("Trochanter").radius, 0.035);
-  // The other objects were not touched by any of these.
-  EXPECT_EQ(object("KneeCylinder"), before.wrap_objects[before.find_wrap_object("KneeCylinder")]);
 }
 
 TEST_F(WrapOperations, BadSizesAreRefusedWithTheReason) {
