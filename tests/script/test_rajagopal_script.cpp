@@ -127,7 +127,12 @@ TEST_F(RajagopalScript, PlotsTheModelsOwnHamstringLengthsAndMomentArms) {
     const std::string n = std::string(name) + "_length";
     EXPECT_GT(at_hip[60].at(n)[0], at_hip[0].at(n)[0] + 0.01) << name;
   }
-  EXPECT_EQ(at_hip[60].at("bfsh_r_length"), at_hip[0].at("bfsh_r_length"));
+  // The short head runs from the femur to the tibia: the same length to rounding (its
+  // points pass through the pelvis's frame, which the hip turns).
+  const std::vector<double>& straight = at_hip[0].at("bfsh_r_length");
+  const std::vector<double>& flexed = at_hip[60].at("bfsh_r_length");
+  ASSERT_EQ(flexed.size(), straight.size());
+  for (std::size_t i = 0; i < flexed.size(); ++i) EXPECT_NEAR(flexed[i], straight[i], 1e-12);
 }
 
 TEST_F(RajagopalScript, WithoutTheModelItSaysWhyAndDrawsTheShippedModelsHamstrings) {
