@@ -113,10 +113,11 @@ local function plot(quantity, file_stem)
   if not rs.plot then return end  -- a build without the render layer
   local spec = {model = m, coordinate = setup.knee, from = setup.from, to = setup.to,
                 points = 61, quantity = quantity, muscles = setup.muscles,
-                moment_coordinate = setup.knee, width = 900, height = 600}
+                moment_coordinate = setup.knee}
   m:set(setup.hip, 0)
   local straight = rs.plot_data(spec)
   m:set(setup.hip, 60)
+  spec.width, spec.height = 900, 600
   spec.title = setup.name .. " hamstrings: " .. quantity .. " over knee flexion, hip 60 deg"
   spec.compare, spec.compare_label = straight, "hip 0 deg"
   spec.files = {file_stem .. ".png", file_stem .. ".pdf"}
