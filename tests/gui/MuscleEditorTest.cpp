@@ -269,6 +269,23 @@ class MuscleEditorTest : public QObject {
     QCOMPARE(document_->undoStack()->count(), 2);
   }
 
+  // The shipped model has no wrap surfaces: the wrap table is empty, there is nothing
+  // to add, and both buttons say what is missing without an edit.
+  void wrapsOfAMuscleWithoutWrapObjects() {
+    choose("knee_bend", "SEMIMEM");
+    auto* wraps = child<QTableWidget>(QStringLiteral("wrapTable"));
+    QVERIFY(wraps);
+    QCOMPARE(wraps->rowCount(), 0);
+    QCOMPARE(wraps->columnCount(), 4);
+    QCOMPARE(child<QComboBox>(QStringLiteral("wrapObject"))->count(), 0);
+    QCOMPARE(child<QComboBox>(QStringLiteral("wrapMethod"))->count(), 3);
+    button(QStringLiteral("addWrap"))->click();
+    QCOMPARE(message(), QStringLiteral("Choose a wrap object to add"));
+    button(QStringLiteral("removeWrap"))->click();
+    QCOMPARE(message(), QStringLiteral("Select a wrap to remove"));
+    QCOMPARE(document_->undoStack()->count(), 0);
+  }
+
   void segmentRangeParametersAndRestore() {
     choose("knee_ext", "RF");
     const int m = muscle("RF");
