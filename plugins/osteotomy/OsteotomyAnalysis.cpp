@@ -22,6 +22,12 @@ MovingSide moving_side(const Model& model, const Osteotomy& op) {
     side.path_points += moving;
     if (moving > 0) ++side.muscles;
   }
+  for (const WrapObject& object : model.wrap_objects) {
+    if (object.segment == plan.segment &&
+        normal.dot(object.translation - op.point) * plan.moving_side > 0.0) {
+      side.wrap_objects.push_back(object.name);
+    }
+  }
   return side;
 }
 

@@ -1,5 +1,5 @@
-// What an osteotomy would do, before it is applied: which joints and path points
-// move with the fragment, and the muscles' lengths and a group's moment at the
+// What an osteotomy would do, before it is applied: which joints, path points and
+// wrap objects move with the fragment, and the muscles' lengths and a group's moment at the
 // current pose on the model as it is and on a copy with the osteotomy applied,
 // both evaluated by the engine. Plain C++ (no Qt), so the numbers the tool shows
 // are the engine's.
@@ -19,6 +19,7 @@ struct MovingSide {
   std::vector<std::string> joints;  // the attached joints carried by the fragment
   int path_points = 0;              // points of the cut segment on the moving side
   int muscles = 0;                  // muscles with at least one of those points
+  std::vector<std::string> wrap_objects;  // of the cut segment, centred on the moving side
 };
 
 // Throws std::invalid_argument with the operation's message when it is invalid.

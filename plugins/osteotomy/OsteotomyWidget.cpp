@@ -439,10 +439,16 @@ void OsteotomyWidget::refresh() {
     const MovingSide side = moving_side(session_->model(), *op);
     QStringList joints;
     for (const std::string& j : side.joints) joints << QString::fromStdString(j);
-    planLabel_->setText(tr("Moves: joints %1; %2 path points of %3 muscles")
-                            .arg(joints.isEmpty() ? tr("none") : joints.join(QStringLiteral(", ")))
-                            .arg(side.path_points)
-                            .arg(side.muscles));
+    QString moves = tr("Moves: joints %1; %2 path points of %3 muscles")
+                        .arg(joints.isEmpty() ? tr("none") : joints.join(QStringLiteral(", ")))
+                        .arg(side.path_points)
+                        .arg(side.muscles);
+    if (!side.wrap_objects.empty()) {
+      QStringList wraps;
+      for (const std::string& w : side.wrap_objects) wraps << QString::fromStdString(w);
+      moves += tr("; wrap objects %1").arg(wraps.join(QStringLiteral(", ")));
+    }
+    planLabel_->setText(moves);
     preview_->setOsteotomy(session_->model(), *op);
     refreshView3D(op, QString());
     refreshEffect(*op);

@@ -23,3 +23,7 @@ reconsim_tool_logic_test(test_muscle_editor_wraps
   SOURCES test_muscle_editor_wraps.cpp
           ${PROJECT_SOURCE_DIR}/plugins/muscle_editor/MuscleEditorLogic.cpp
   LIBRARIES reconsim_surgery reconsim_io)
+reconsim_tool_logic_test(test_osteotomy_analysis_wraps
+  SOURCES test_osteotomy_analysis_wraps.cpp
+          ${PROJECT_SOURCE_DIR}/plugins/osteotomy/OsteotomyAnalysis.cpp
+  LIBRARIES reconsim_surgery reconsim_io)
