@@ -1,5 +1,7 @@
 #include "reconsim/io/JointFileReader.h"
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -41,6 +43,22 @@ struct PendingTerm {
   NameReference coordinate;
 };
 
+// A wrap object's segment, resolved once every segment is read.
+struct PendingWrap {
+  NameReference segment;
+};
+
+// The body-fixed x-y-z angles (radians) of a rotation matrix R = Rx(a) Ry(b) Rz(c),
+// with b in [-pi/2, pi/2]; at b = +-pi/2 (where only a +- c is defined) c is 0.
+Eigen::Vector3d body_xyz_angles(const Eigen::Matrix3d& r) {
+  const double sb = std::clamp(r(0, 2), -1.0, 1.0);
+  const double b = std::asin(sb);
+  if (std::abs(sb) < 1.0 - 1e-12) {
+    return {std::atan2(-r(1, 2), r(2, 2)), b, std::atan2(-r(0, 1), r(0, 0))};
+  }
+  return {std::atan2(r(2, 1), r(1, 1)), b, 0.0};
+}
+
 struct PendingJoint {
   NameReference parent;
   NameReference child;
@@ -75,6 +93,7 @@ class JointFileParser {
   JointFileResult parse() {
     while (!ts_.at_end()) parse_top_level();
     resolve_joints();
+    resolve_wraps();
     resolve_terms();
     assign_coordinate_kinds();
     convert_units();
@@ -111,6 +130,8 @@ class JointFileParser {
       parse_function(keyword, FunctionKind::Linear);
     } else if (k == "beginstepfunction") {
       parse_function(keyword, FunctionKind::Step);
+    } else if (k == "beginwrapobject") {
+      parse_wrap_object(keyword);
     } else if (k == "begingcvspline") {
       ts_.fail(keyword.where,
                "GCV splines (begingcvspline) are not supported; "
@@ -160,6 +181,8 @@ class JointFileParser {
     check_unique(segment_names_, name, "segment");
     Segment segment;
     segment.name = name.text;
+    bool has_scale = false;
+    Eigen::Vector3d scale = Eigen::Vector3d::Ones();
     for (;;) {
       const Token& t = ts_.next("'endsegment'");
       if (t.text == "endsegment") break;
@@ -190,6 +213,18 @@ class JointFileParser {
         declared_file_count_ = 0;
       } else if (t.text == "marker") {
         segment.markers.push_back(parse_marker(t, segment.name));
+      } else if (t.text == "scale") {
+        // SIMM's scale of every bone of the segment (not of its joints or points).
+        if (has_scale) ts_.fail(t.where, "'scale' given twice in segment " + segment.name);
+        has_scale = true;
+        for (int i = 0; i < 3; ++i) {
+          const Token& value = ts_.peek("a scale factor");
+          scale[i] = ts_.next_number("a scale factor");
+          if (scale[i] == 0.0) {
+            ts_.fail(value.where, "segment " + segment.name +
+                                      ": a scale factor of 0 would flatten its bones");
+          }
+        }
       } else if (t.text == "name:" || t.text == "name") {
         // The 1990 dialect's display name ("right_shank"); the segment is known by
         // the word after beginsegment, which the muscle file refers to.
@@ -201,6 +236,9 @@ class JointFileParser {
       } else {
         ts_.fail(t.where, "unknown keyword '" + t.text + "' in segment " + segment.name);
       }
+    }
+    if (has_scale && scale != Eigen::Vector3d::Ones()) {
+      segment.bone_scales.assign(segment.bone_files.size(), scale);
     }
     model().segments.push_back(std::move(segment));
   }
@@ -489,6 +527,175 @@ class JointFileParser {
     }
   }
 
+
+  // ---- wrap objects ------------------------------------------------------------
+
+  // `beginwrapobject NAME` ... `endwrapobject`: SIMM's keywords, one per line, in any
+  // order (docs/formats.md). Sizes and defaults are SIMM's; rotations are degrees.
+  void parse_wrap_object(const Token& keyword) {
+    const Token name = block_name(keyword, "a wrap object name");
+    check_unique(wrap_names_, name, "wrap object");
+    WrapObject wrap;
+    wrap.name = name.text;
+    // SIMM's defaults (initwrapobject): a sphere; radii 0.05 0.1 0.05; height 0.1.
+    wrap.shape = WrapShape::Sphere;
+    wrap.radius = 0.05;
+    wrap.dimensions = Eigen::Vector3d(0.05, 0.1, 0.05);
+    wrap.inner_radius = 0.05;
+    wrap.outer_radius = 0.1;
+    wrap.length = 0.1;
+    PendingWrap pending;
+    std::vector<double> radius;
+    SourceLocation radius_where, height_where, rotation_where;
+    enum class Rotation { None, Body, Space, AxisAngle } rotation = Rotation::None;
+    Eigen::Vector3d angles = Eigen::Vector3d::Zero();  // degrees, as written
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitX();   // SIMM's default rotation axis
+    double angle = 0.0;                                // degrees
+    const std::string what = "wrap object " + wrap.name;
+    auto rotation_form = [&](const Token& t, Rotation form) {
+      if (rotation != Rotation::None && !(rotation == Rotation::AxisAngle && form == rotation)) {
+        ts_.fail(t.where, what + ": its rotation is given twice (at " +
+                              rotation_where.to_string() +
+                              "); give one of xyz_body_rotation, xyz_space_rotation, or "
+                              "rotationaxis with rotationangle");
+      }
+      rotation = form;
+      rotation_where = t.where;
+    };
+    auto three_numbers = [&](const char* expected) {
+      Eigen::Vector3d v;
+      for (int i = 0; i < 3; ++i) v[i] = ts_.next_number(expected);
+      return v;
+    };
+    std::set<std::string> seen;
+    for (;;) {
+      const Token& t = ts_.next("'endwrapobject'");
+      if (t.text == "endwrapobject") break;
+      const bool repeatable = t.text == "rotationaxis" || t.text == "rotationangle";
+      if (!repeatable && !seen.insert(t.text).second && t.text.rfind("begin", 0) != 0 &&
+          t.text.rfind("end", 0) != 0) {
+        ts_.fail(t.where, "'" + t.text + "' given twice in " + what);
+      }
+      if (t.text == "wraptype") {
+        const Token& type = ts_.next("a wrap type");
+        if (!parse_wrap_shape(type.text, wrap.shape)) {
+          ts_.fail(type.where, what + ": unknown wraptype '" + type.text +
+                                   "' (sphere, cylinder, ellipsoid or torus)");
+        }
+      } else if (t.text == "segment") {
+        if (!ts_.same_line(t)) ts_.fail(t.where, "'segment' needs a segment name");
+        const Token& segment = ts_.next("a segment name");
+        pending.segment = {segment.text, segment.where};
+      } else if (t.text == "active") {
+        wrap.active = parse_yes_no("active");
+      } else if (t.text == "visible") {
+        wrap.visible = parse_yes_no("visible");
+      } else if (t.text == "show_wrap_pts") {
+        parse_yes_no("show_wrap_pts");  // SIMM's display of the tangent points only
+      } else if (t.text == "wrapmethod") {
+        const Token& method = ts_.next("a wrap method");
+        if (!parse_wrap_method(method.text, wrap.method)) {
+          ts_.fail(method.where, what + ": unknown wrapmethod '" + method.text +
+                                     "' (hybrid, midpoint or axial)");
+        }
+      } else if (t.text == "rotation") {
+        ts_.fail(t.where, what + ": SIMM renamed 'rotation' to 'xyz_body_rotation' (degrees)");
+      } else if (t.text == "xyz_body_rotation") {
+        rotation_form(t, Rotation::Body);
+        angles = three_numbers("a rotation angle (degrees)");
+      } else if (t.text == "xyz_space_rotation") {
+        rotation_form(t, Rotation::Space);
+        angles = three_numbers("a rotation angle (degrees)");
+      } else if (t.text == "rotationaxis") {
+        rotation_form(t, Rotation::AxisAngle);
+        axis = three_numbers("a component of the rotation axis");
+        if (!(axis.norm() > 1e-12)) ts_.fail(t.where, what + ": the rotation axis has zero length");
+      } else if (t.text == "rotationangle") {
+        rotation_form(t, Rotation::AxisAngle);
+        angle = ts_.next_number("the rotation angle (degrees)");
+      } else if (t.text == "translation" || t.text == "translate") {
+        wrap.translation = three_numbers("a translation component");
+      } else if (t.text == "radius") {
+        radius_where = t.where;
+        radius.push_back(ts_.next_number("a radius"));
+        double number;
+        while (ts_.same_line(t) && TokenStream::parse_number(ts_.peek("").text, number)) {
+          radius.push_back(ts_.next_number("a radius"));
+        }
+      } else if (t.text == "height") {
+        height_where = t.where;
+        const Token& value = ts_.peek("the cylinder's height");
+        wrap.length = ts_.next_number("the cylinder's height");
+        if (!(wrap.length > 0)) {
+          ts_.fail(value.where, what + ": the height must be > 0, found " + value.text);
+        }
+      } else if (t.text == "quadrant") {
+        const Token& quadrant = ts_.next("a quadrant");
+        if (!parse_wrap_quadrant(quadrant.text, wrap.quadrant)) {
+          ts_.fail(quadrant.where, what + ": unknown quadrant '" + quadrant.text +
+                                       "' (none, full, x, -x, y, -y, z or -z)");
+        }
+      } else if (t.text.rfind("begin", 0) == 0 || t.text.rfind("end", 0) == 0) {
+        ts_.fail(t.where, "'" + t.text + "' inside " + what + ": 'endwrapobject' is missing");
+      } else {
+        ts_.fail(t.where, "unknown keyword '" + t.text + "' in " + what);
+      }
+    }
+    if (pending.segment.name.empty()) ts_.fail(name.where, what + " names no segment");
+    if (!radius.empty()) {
+      const std::size_t expected = wrap.shape == WrapShape::Ellipsoid ? 3
+                                   : wrap.shape == WrapShape::Torus   ? 2
+                                                                      : 1;
+      if (radius.size() != expected) {
+        const char* form = wrap.shape == WrapShape::Ellipsoid ? "three numbers (x, y, z)"
+                           : wrap.shape == WrapShape::Torus   ? "two numbers (inner, outer)"
+                                                              : "one number";
+        ts_.fail(radius_where, what + ": a " + to_string(wrap.shape) + "'s radius is " + form +
+                                   ", found " + std::to_string(radius.size()));
+      }
+      switch (wrap.shape) {
+        case WrapShape::Sphere:
+        case WrapShape::Cylinder: wrap.radius = radius[0]; break;
+        case WrapShape::Ellipsoid: wrap.dimensions = Eigen::Vector3d(radius[0], radius[1], radius[2]); break;
+        case WrapShape::Torus:
+          wrap.inner_radius = radius[0];
+          wrap.outer_radius = radius[1];
+          break;
+      }
+    }
+    if (wrap.shape != WrapShape::Cylinder && height_where.line > 0) {
+      result_.warnings.push_back(height_where.to_string() + ": warning: " + what + " is a " +
+                                 to_string(wrap.shape) + "; its height is not used");
+    }
+    const double per_degree = radians_to_degrees(1.0);
+    switch (rotation) {
+      case Rotation::None: break;
+      case Rotation::Body:
+        // Kept as written (no matrix in between), so that it reads back bit for bit.
+        for (int i = 0; i < 3; ++i) wrap.xyz_body_rotation[i] = from_file_units(angles[i], per_degree);
+        break;
+      case Rotation::Space: {
+        // Space-fixed x, then y, then z: R = Rz(c) Ry(b) Rx(a).
+        const Eigen::Matrix3d r =
+            (Eigen::AngleAxisd(degrees_to_radians(angles.z()), Eigen::Vector3d::UnitZ()) *
+             Eigen::AngleAxisd(degrees_to_radians(angles.y()), Eigen::Vector3d::UnitY()) *
+             Eigen::AngleAxisd(degrees_to_radians(angles.x()), Eigen::Vector3d::UnitX()))
+                .toRotationMatrix();
+        wrap.xyz_body_rotation = body_xyz_angles(r);
+        break;
+      }
+      case Rotation::AxisAngle:
+        wrap.xyz_body_rotation = body_xyz_angles(
+            Eigen::AngleAxisd(degrees_to_radians(angle), axis.normalized()).toRotationMatrix());
+        break;
+    }
+    if (const std::string problem = wrap_object_problem(wrap); !problem.empty()) {
+      ts_.fail(radius_where.line > 0 ? radius_where : name.where, what + ": " + problem);
+    }
+    model().wrap_objects.push_back(std::move(wrap));
+    pending_wraps_.push_back(std::move(pending));
+  }
+
   // ---- functions -------------------------------------------------------------
 
   void parse_function(const Token& keyword, FunctionKind kind) {
@@ -538,6 +745,12 @@ class JointFileParser {
         ts_.fail(pending_joints_[j].child.where, "joint " + joint.name + " connects segment " +
                                                      pending_joints_[j].child.name + " to itself");
       }
+    }
+  }
+
+  void resolve_wraps() {
+    for (std::size_t w = 0; w < pending_wraps_.size(); ++w) {
+      model().wrap_objects[w].segment = resolve_segment(pending_wraps_[w].segment);
     }
   }
 
@@ -639,7 +852,8 @@ class JointFileParser {
   JointFileResult result_;
   int declared_file_count_ = 0;
   std::map<std::string, SourceLocation> segment_names_, coordinate_names_, joint_names_,
-      function_names_, marker_names_;
+      function_names_, marker_names_, wrap_names_;
+  std::vector<PendingWrap> pending_wraps_;
   std::vector<SourceLocation> function_where_;
   std::vector<RawCoordinate> raw_coordinates_;
   std::vector<PendingJoint> pending_joints_;

@@ -56,6 +56,41 @@ void write_dof(std::ostream& out, const Model& model, int dof, const Dof& value)
   out << "\n";
 }
 
+// SIMM's wrap object block (docs/formats.md); rotations in degrees.
+void write_wrap_object(std::ostream& out, const Model& model, const WrapObject& wrap) {
+  out << "\nbeginwrapobject " << wrap.name << "\n";
+  out << "wraptype " << to_string(wrap.shape) << "\n";
+  out << "segment " << model.segments[wrap.segment].name << "\n";
+  switch (wrap.shape) {
+    case WrapShape::Sphere:
+      out << "radius " << format_number(wrap.radius) << "\n";
+      break;
+    case WrapShape::Cylinder:
+      out << "radius " << format_number(wrap.radius) << "\n";
+      out << "height " << format_number(wrap.length) << "\n";
+      break;
+    case WrapShape::Ellipsoid:
+      out << "radius " << vector_text(wrap.dimensions) << "\n";
+      break;
+    case WrapShape::Torus:
+      out << "radius " << format_number(wrap.inner_radius) << " "
+          << format_number(wrap.outer_radius) << "\n";
+      break;
+  }
+  // SIMM spells the unconstrained quadrant "none" (it knows no "all").
+  out << "quadrant " << (wrap.quadrant.constrained() ? to_string(wrap.quadrant) : "none")
+      << "\n";
+  out << "wrapmethod " << to_string(wrap.method) << "\n";
+  out << "active " << (wrap.active ? "yes" : "no") << "\n";
+  if (!wrap.visible) out << "visible no\n";
+  out << "translation " << vector_text(wrap.translation) << "\n";
+  const double per_si = radians_to_degrees(1.0);
+  out << "xyz_body_rotation " << format_scaled(wrap.xyz_body_rotation.x(), per_si) << " "
+      << format_scaled(wrap.xyz_body_rotation.y(), per_si) << " "
+      << format_scaled(wrap.xyz_body_rotation.z(), per_si) << "\n";
+  out << "endwrapobject\n";
+}
+
 }  // namespace
 
 void write_joint_file(const Model& model, std::ostream& out, const std::string& muscle_file_name) {
@@ -70,6 +105,19 @@ void write_joint_file(const Model& model, std::ostream& out, const std::string& 
   for (const Segment& segment : model.segments) {
     out << "\nbeginsegment " << segment.name << "\n";
     for (const std::string& bone : segment.bone_files) out << "bone " << bone << "\n";
+    if (segment.has_bone_scales()) {
+      // SIMM scales a segment's bones together; one scale per bone has no spelling.
+      const Eigen::Vector3d scale = segment.bone_scale(0);
+      for (std::size_t b = 1; b < segment.bone_files.size(); ++b) {
+        if (segment.bone_scale(b) != scale) {
+          throw std::invalid_argument(
+              "cannot write segment " + segment.name +
+              " to a SIMM joint file: its bones have different scale factors, and SIMM's "
+              "'scale' applies to all of a segment's bones");
+        }
+      }
+      out << "scale " << vector_text(scale) << "\n";
+    }
     for (const Marker& marker : segment.markers) {
       out << "marker " << marker.name << " " << vector_text(marker.position);
       // SIMM's defaults (weight 1, neither fixed nor hidden) are left out.
@@ -114,6 +162,7 @@ void write_joint_file(const Model& model, std::ostream& out, const std::string& 
     write_points(out, function.curve, units[f].x_scale, units[f].y_scale);
     out << "end" << block << "\n";
   }
+  for (const WrapObject& wrap : model.wrap_objects) write_wrap_object(out, model, wrap);
 }
 
 namespace {
@@ -162,6 +211,11 @@ void write_muscle(std::ostream& out, const Model& model, const Muscle& muscle) {
     out << "begingroups";
     for (const std::string& group : muscle.groups) out << " " << group;
     out << " endgroups\n";
+  }
+  // Each wrap explicitly: its object, its method and its range, in the order applied.
+  for (const MuscleWrap& wrap : muscle.wraps) {
+    out << "wrapobject " << model.wrap_objects[wrap.object].name << " " << to_string(wrap.method)
+        << " range " << wrap.first << " " << wrap.last << "\n";
   }
   for (int p = 0; p < kMuscleParameterCount; ++p) {
     const auto parameter = static_cast<MuscleParameter>(p);

@@ -1,5 +1,6 @@
 #include "reconsim/io/MuscleFileReader.h"
 
+#include <charconv>
 #include <cmath>
 #include <map>
 #include <set>
@@ -116,6 +117,15 @@ class MuscleFileParser {
       } else if (is_kept_unused(t.text)) {
         once(seen, t, t.text.c_str());
         muscle.extra_parameters.emplace_back(t.text, ts_.next_number(t.text.c_str()));
+      } else if (t.text == "wrapobject") {
+        if (is_default) {
+          ts_.fail(t.where, "the defaultmuscle cannot wrap: other muscles do not inherit wraps; "
+                            "give each muscle its own 'wrapobject' lines");
+        }
+        parse_wrap(t, muscle);
+      } else if (t.text == "wrapobjects") {
+        ts_.fail(t.where, "SIMM renamed 'wrapobjects' to 'wrapobject': one line per wrap, "
+                          "'wrapobject NAME [hybrid|midpoint|axial] [range START END]'");
       } else if (t.text == "beginmuscle") {
         ts_.fail(t.where,
                  "'beginmuscle' inside muscle " + muscle.name + ": 'endmuscle' is missing");
@@ -127,6 +137,7 @@ class MuscleFileParser {
         ts_.fail(t.where, "unknown keyword '" + t.text + "' in muscle " + muscle.name);
       }
     }
+    check_wrap_ranges(muscle);
     if (!is_default && muscle.points.size() < 2) {
       ts_.fail(name.where, "muscle " + muscle.name + " has " +
                                std::to_string(muscle.points.size()) +
@@ -218,13 +229,93 @@ class MuscleFileParser {
     return ScalarFunction(FunctionKind::NaturalCubicSpline, std::move(x), std::move(y));
   }
 
+  // `wrapobject NAME [hybrid|midpoint|axial] [range START END]`, all on one line. The
+  // method defaults to the object's `wrapmethod`; START and END are 1-based path points,
+  // a value below 1 meaning the first or the last.
+  void parse_wrap(const Token& keyword, Muscle& muscle) {
+    const std::string what = "muscle " + muscle.name;
+    if (!ts_.same_line(keyword)) {
+      ts_.fail(keyword.where, "'wrapobject' needs the name of a wrap object of the joint file");
+    }
+    const Token& name = ts_.next("a wrap object name");
+    MuscleWrap wrap;
+    wrap.object = model_.find_wrap_object(name.text);
+    if (wrap.object < 0) {
+      std::string known;
+      for (const WrapObject& o : model_.wrap_objects) known += (known.empty() ? "" : ", ") + o.name;
+      ts_.fail(name.where, what + " wraps over '" + name.text +
+                               "', which the joint file does not define" +
+                               (known.empty() ? " (it defines no wrap objects)"
+                                              : " (it defines " + known + ")"));
+    }
+    wrap.method = model_.wrap_objects[wrap.object].method;
+    if (ts_.same_line(keyword) && !ts_.next_is("range")) {
+      const Token& method = ts_.next("a wrap method");
+      if (!parse_wrap_method(method.text, wrap.method)) {
+        ts_.fail(method.where, what + ": expected hybrid, midpoint, axial or 'range' after '" +
+                                   name.text + "', found '" + method.text + "'");
+      }
+    }
+    if (ts_.same_line(keyword)) {
+      const Token& range = ts_.next("'range'");
+      if (range.text != "range") {
+        ts_.fail(range.where, what + ": expected 'range START END' after the wrap method, found '" +
+                                  range.text + "'");
+      }
+      int* ends[] = {&wrap.first, &wrap.last};
+      for (int* end : ends) {
+        if (!ts_.same_line(keyword)) {
+          ts_.fail(range.where, what + ": 'range' needs two path point numbers, START END");
+        }
+        const Token& value = ts_.next("a path point number");
+        int n = 0;
+        const char* last = value.text.data() + value.text.size();
+        const auto result = std::from_chars(value.text.data(), last, n);
+        if (result.ec != std::errc() || result.ptr != last || n == 0) {
+          ts_.fail(value.where, what + ": a wrap range's ends are path point numbers from 1 "
+                                       "(or -1 for the first or last point), found '" +
+                                       value.text + "'");
+        }
+        *end = n < 1 ? -1 : n;
+      }
+      if (ts_.same_line(keyword)) {
+        const Token& extra = ts_.peek("");
+        ts_.fail(extra.where, what + ": unexpected '" + extra.text + "' after the wrap range");
+      }
+    }
+    wrap_where_.push_back(keyword.where);
+    muscle.wraps.push_back(wrap);
+  }
+
+  // Once the muscle's points are known: each range lies within them, start before end.
+  void check_wrap_ranges(const Muscle& muscle) {
+    const int count = static_cast<int>(muscle.points.size());
+    const std::size_t first = wrap_where_.size() - muscle.wraps.size();
+    for (std::size_t i = 0; i < muscle.wraps.size(); ++i) {
+      const MuscleWrap& w = muscle.wraps[i];
+      const SourceLocation& at = wrap_where_[first + i];
+      for (int end : {w.first, w.last}) {
+        if (end > count) {
+          ts_.fail(at, "muscle " + muscle.name + ": its wrap range names point " +
+                           std::to_string(end) + " but the muscle has " + std::to_string(count) +
+                           " points");
+        }
+      }
+      if (w.first > 0 && w.last > 0 && w.first >= w.last) {
+        ts_.fail(at, "muscle " + muscle.name + ": a wrap range runs from a point to a later one; "
+                     "found range " + std::to_string(w.first) + " " + std::to_string(w.last));
+      }
+    }
+  }
+
   void parse_groups(Muscle& muscle) {
     for (;;) {
       const Token& t = ts_.next("'endgroups'");
       if (t.text == "endgroups") return;
       // A muscle's keyword is no group name: the list ran on past a missing endgroups.
       if (t.text.rfind("begin", 0) == 0 || t.text == "endmuscle" || t.text == "endpoints" ||
-          t.text == "(" || t.text == ")" || t.text == "," || find_parameter(t.text) ||
+          t.text == "(" || t.text == ")" || t.text == "," || t.text == "wrapobject" ||
+          find_parameter(t.text) ||
           is_kept_unused(t.text)) {
         ts_.fail(t.where,
                  "'endgroups' is missing in muscle " + muscle.name + " (found '" + t.text + "')");
@@ -340,6 +431,7 @@ class MuscleFileParser {
   Dialect dialect_;
   const Model& model_;
   std::map<std::string, SourceLocation> muscle_names_;
+  std::vector<SourceLocation> wrap_where_;  // of each wrapobject line read
 };
 
 }  // namespace

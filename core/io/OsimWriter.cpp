@@ -117,7 +117,10 @@ class OsimWriter {
     add_text(m, "length_units", "meters");
     add_text(m, "force_units", "N");
     pugi::xml_node ground = named_child(m, "Ground", "ground");
-    if (root_is_ground_) add_meshes(ground, root_);
+    if (root_is_ground_) {
+      add_meshes(ground, root_);
+      add_wrap_objects(ground, root_);
+    }
     bodies_ = m.append_child("BodySet").append_child("objects");
     for (int s = 0; s < static_cast<int>(model_.segments.size()); ++s) {
       if (s == root_ && root_is_ground_) continue;
@@ -142,8 +145,50 @@ class OsimWriter {
       pugi::xml_node mesh =
           named_child(geometry, "Mesh", s.name + "_geom_" + std::to_string(i + 1));
       add_text(mesh, "socket_frame", "..");
+      if (s.bone_scale(i) != Eigen::Vector3d::Ones()) {
+        add_text(mesh, "scale_factors", vector_text(s.bone_scale(i)));
+      }
       add_text(mesh, "mesh_file", s.bone_files[i]);
     }
+  }
+
+  // The segment's wrap objects as OpenSim's WrapObjectSet of its frame (Body or Ground).
+  void add_wrap_objects(pugi::xml_node frame, int segment) {
+    pugi::xml_node objects;
+    for (const WrapObject& wrap : model_.wrap_objects) {
+      if (wrap.segment != segment) continue;
+      if (!objects) objects = named_child(frame, "WrapObjectSet", "wrapobjectset").append_child("objects");
+      const char* type = "WrapSphere";
+      switch (wrap.shape) {
+        case WrapShape::Sphere: type = "WrapSphere"; break;
+        case WrapShape::Cylinder: type = "WrapCylinder"; break;
+        case WrapShape::Ellipsoid: type = "WrapEllipsoid"; break;
+        case WrapShape::Torus: type = "WrapTorus"; break;
+      }
+      pugi::xml_node node = named_child(objects, type, wrap.name);
+      add_text(node, "active", wrap.active ? "true" : "false");
+      add_text(node, "xyz_body_rotation", vector_text(wrap.xyz_body_rotation));  // radians
+      add_text(node, "translation", vector_text(wrap.translation));
+      add_text(node, "quadrant", to_string(wrap.quadrant));
+      if (!wrap.visible) add_text(node.append_child("Appearance"), "visible", "false");
+      switch (wrap.shape) {
+        case WrapShape::Sphere:
+          add_text(node, "radius", format_number(wrap.radius));
+          break;
+        case WrapShape::Cylinder:
+          add_text(node, "radius", format_number(wrap.radius));
+          add_text(node, "length", format_number(wrap.length));
+          break;
+        case WrapShape::Ellipsoid:
+          add_text(node, "dimensions", vector_text(wrap.dimensions));
+          break;
+        case WrapShape::Torus:
+          add_text(node, "inner_radius", format_number(wrap.inner_radius));
+          add_text(node, "outer_radius", format_number(wrap.outer_radius));
+          break;
+      }
+    }
+    if (objects) objects.parent().append_child("groups");
   }
 
   void add_body(const std::string& name, int segment) {
@@ -152,7 +197,10 @@ class OsimWriter {
     add_text(body, "mass", "0");
     add_text(body, "mass_center", "0 0 0");
     add_text(body, "inertia", "0 0 0 0 0 0");
-    if (segment >= 0) add_meshes(body, segment);
+    if (segment >= 0) {
+      add_meshes(body, segment);
+      add_wrap_objects(body, segment);
+    }
   }
 
   void add_weld_to_ground() {
@@ -378,6 +426,22 @@ class OsimWriter {
     }
   }
 
+  // The muscle's wraps, in order: each PathWrap names its object, method and range.
+  void add_path_wraps(pugi::xml_node path, const Muscle& muscle) {
+    if (muscle.wraps.empty()) return;
+    pugi::xml_node set = path.append_child("PathWrapSet");
+    pugi::xml_node objects = set.append_child("objects");
+    for (std::size_t w = 0; w < muscle.wraps.size(); ++w) {
+      const MuscleWrap& wrap = muscle.wraps[w];
+      pugi::xml_node node =
+          named_child(objects, "PathWrap", muscle.name + "-wrap" + std::to_string(w + 1));
+      add_text(node, "wrap_object", model_.wrap_objects[wrap.object].name);
+      add_text(node, "method", to_string(wrap.method));
+      add_text(node, "range", std::to_string(wrap.first) + " " + std::to_string(wrap.last));
+    }
+    set.append_child("groups");
+  }
+
   void add_muscles(pugi::xml_node force_set) {
     pugi::xml_node objects = force_set.append_child("objects");
     std::map<std::string, std::vector<std::string>> groups;
@@ -387,6 +451,7 @@ class OsimWriter {
       pugi::xml_node path = named_child(node, "GeometryPath", "path");
       pugi::xml_node set = path.append_child("PathPointSet").append_child("objects");
       for (std::size_t i = 0; i < muscle.points.size(); ++i) add_point(set, muscle, i);
+      add_path_wraps(path, muscle);
       add_text(node, "max_isometric_force",
                format_number(model_.parameter(m, MuscleParameter::MaxForce)));
       add_text(node, "optimal_fiber_length",

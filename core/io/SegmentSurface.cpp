@@ -62,10 +62,12 @@ std::vector<BoneMesh> read_segment_bones(const Model& model, int segment,
   }
   const Segment& s = model.segments[segment];
   std::vector<BoneMesh> meshes;
-  for (const std::string& bone : s.bone_files) {
+  for (std::size_t b = 0; b < s.bone_files.size(); ++b) {
+    const std::string& bone = s.bone_files[b];
     // An osteotomy's fragments are in the model until it is saved.
     if (const auto made = model.made_bones.find(bone); made != model.made_bones.end()) {
       meshes.push_back(*made->second);
+      scale_bone_mesh(meshes.back(), s.bone_scale(b));
       continue;
     }
     const std::string path = find_simm_bone_file(folders, bone);
@@ -76,6 +78,7 @@ std::vector<BoneMesh> read_segment_bones(const Model& model, int segment,
                                " was not found (looked in " + searched + ")");
     }
     meshes.push_back(read_bone_file(path));
+    scale_bone_mesh(meshes.back(), s.bone_scale(b));
   }
   return meshes;
 }

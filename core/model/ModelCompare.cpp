@@ -21,7 +21,12 @@ class Comparer {
       if (options_.compare_bone_files && a_.segments[i].bone_files != b_.segments[i].bone_files) {
         differ(where + ": bone files differ");
       }
+      if (options_.compare_bone_files) bone_scales(where, a_.segments[i], b_.segments[i]);
       if (options_.compare_markers) markers(where, a_.segments[i], b_.segments[i]);
+    }
+    count("wrap objects", a_.wrap_objects.size(), b_.wrap_objects.size());
+    for (std::size_t i = 0; i < std::min(a_.wrap_objects.size(), b_.wrap_objects.size()); ++i) {
+      wrap_object(a_.wrap_objects[i], b_.wrap_objects[i]);
     }
     if (options_.compare_made_bones) made_bones();
     count("coordinates", a_.coordinates.size(), b_.coordinates.size());
@@ -95,6 +100,79 @@ class Comparer {
       number(mw + " weight", mx.weight, my.weight);
       flag(mw + " fixed", mx.fixed, my.fixed);
       flag(mw + " hidden", mx.hidden, my.hidden);
+    }
+  }
+
+  void bone_scales(const std::string& where, const Segment& x, const Segment& y) {
+    for (std::size_t k = 0; k < std::min(x.bone_files.size(), y.bone_files.size()); ++k) {
+      for (int c = 0; c < 3; ++c) {
+        number(where + " bone " + x.bone_files[k] + " scale " + "xyz"[c], x.bone_scale(k)[c],
+               y.bone_scale(k)[c]);
+      }
+    }
+  }
+
+  // The sizes a shape does not use are not compared: no file holds them.
+  void wrap_object(const WrapObject& x, const WrapObject& y) {
+    const std::string where = "wrap object " + x.name;
+    text(where + " name", x.name, y.name);
+    text(where + " shape", to_string(x.shape), to_string(y.shape));
+    if (x.segment >= 0 && y.segment >= 0) {
+      text(where + " segment", mapped(a_.segments[x.segment].name), b_.segments[y.segment].name);
+    } else if (x.segment != y.segment) {
+      differ(where + ": on no segment in one model");
+    }
+    for (int c = 0; c < 3; ++c) {
+      number(where + " translation " + "xyz"[c], x.translation[c], y.translation[c]);
+      number(where + " xyz_body_rotation " + "xyz"[c], x.xyz_body_rotation[c],
+             y.xyz_body_rotation[c]);
+    }
+    if (x.shape == y.shape) {
+      switch (x.shape) {
+        case WrapShape::Sphere: number(where + " radius", x.radius, y.radius); break;
+        case WrapShape::Cylinder:
+          number(where + " radius", x.radius, y.radius);
+          number(where + " length", x.length, y.length);
+          break;
+        case WrapShape::Ellipsoid:
+          for (int c = 0; c < 3; ++c) {
+            number(where + " dimensions " + "xyz"[c], x.dimensions[c], y.dimensions[c]);
+          }
+          break;
+        case WrapShape::Torus:
+          number(where + " inner_radius", x.inner_radius, y.inner_radius);
+          number(where + " outer_radius", x.outer_radius, y.outer_radius);
+          break;
+      }
+    }
+    text(where + " quadrant", to_string(x.quadrant), to_string(y.quadrant));
+    flag(where + " active", x.active, y.active);
+    if (options_.compare_wrap_display) {
+      text(where + " method", to_string(x.method), to_string(y.method));
+      flag(where + " visible", x.visible, y.visible);
+    }
+  }
+
+  std::string wrap_name(const Model& m, int object) const {
+    return object >= 0 && object < static_cast<int>(m.wrap_objects.size())
+               ? m.wrap_objects[object].name
+               : "(none)";
+  }
+
+  void muscle_wraps(const std::string& where, const Muscle& x, const Muscle& y) {
+    count(where + " wraps", x.wraps.size(), y.wraps.size());
+    for (std::size_t w = 0; w < std::min(x.wraps.size(), y.wraps.size()); ++w) {
+      const std::string ww = where + " wrap " + std::to_string(w + 1);
+      text(ww + " object", wrap_name(a_, x.wraps[w].object), wrap_name(b_, y.wraps[w].object));
+      text(ww + " method", to_string(x.wraps[w].method), to_string(y.wraps[w].method));
+      if (x.wraps[w].first != y.wraps[w].first) {
+        differ(ww + " range start: " + std::to_string(x.wraps[w].first) + " vs " +
+               std::to_string(y.wraps[w].first));
+      }
+      if (x.wraps[w].last != y.wraps[w].last) {
+        differ(ww + " range end: " + std::to_string(x.wraps[w].last) + " vs " +
+               std::to_string(y.wraps[w].last));
+      }
     }
   }
 
@@ -220,6 +298,7 @@ class Comparer {
       }
     }
     if (x.groups != y.groups) differ(where + ": groups differ");
+    muscle_wraps(where, x, y);
     flag(where + " tenotomized", x.tenotomized, y.tenotomized);
     for (int p = 0; p < kMuscleParameterCount; ++p) {
       const auto parameter = static_cast<MuscleParameter>(p);

@@ -22,6 +22,9 @@ struct CompareOptions {
   // Model::made_bones: the same bone names, and for each the same mesh (its numbers
   // within the tolerances above).
   bool compare_made_bones = true;
+  // A wrap object's default ellipsoid method and its visibility, which OpenSim's
+  // files do not hold (its shape, place, sizes, quadrant and activity always count).
+  bool compare_wrap_display = true;
 };
 
 // Each difference found, as a readable line ("muscle SOL: max_force 2839 vs 2840");

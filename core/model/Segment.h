@@ -35,10 +35,31 @@ struct Segment {
 
   std::string name;
   std::vector<std::string> bone_files;  // as written in the joint file
+  // How each bone file's vertices are scaled along the segment's x, y and z before
+  // use (OpenSim's Mesh scale_factors, SIMM's segment `scale`), index for index with
+  // bone_files; a bone past the end of this list is not scaled.
+  std::vector<Eigen::Vector3d> bone_scales;
   std::vector<Marker> markers;
 
+  Eigen::Vector3d bone_scale(std::size_t bone) const {
+    return bone < bone_scales.size() ? bone_scales[bone] : Eigen::Vector3d::Ones();
+  }
+  // Whether any bone is scaled by other than 1 1 1.
+  bool has_bone_scales() const {
+    for (const Eigen::Vector3d& s : bone_scales) {
+      if (s != Eigen::Vector3d::Ones()) return true;
+    }
+    return false;
+  }
+
   bool operator==(const Segment& other) const {
-    return name == other.name && bone_files == other.bone_files && markers == other.markers;
+    if (name != other.name || bone_files != other.bone_files || markers != other.markers) {
+      return false;
+    }
+    for (std::size_t i = 0; i < bone_files.size(); ++i) {
+      if (bone_scale(i) != other.bone_scale(i)) return false;
+    }
+    return true;
   }
 };
 

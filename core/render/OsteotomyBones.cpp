@@ -37,15 +37,20 @@ std::optional<SegmentBoneCut> cut_segment_bones(const Model& model, int segment,
                                                 const Eigen::Vector3d& normal) {
   const std::vector<std::string> folders = geometry_search_path(model.folder, model.bone_path, {});
   std::vector<BoneMesh> meshes;
-  for (const std::string& bone : model.segments.at(segment).bone_files) {
+  const Segment& cut_segment = model.segments.at(segment);
+  for (std::size_t b = 0; b < cut_segment.bone_files.size(); ++b) {
+    const std::string& bone = cut_segment.bone_files[b];
+    // The fragments are cut from the bones as drawn, scaled: they need no scale of their own.
     if (const auto made = model.made_bones.find(bone); made != model.made_bones.end()) {
       meshes.push_back(*made->second);
+      scale_bone_mesh(meshes.back(), cut_segment.bone_scale(b));
       continue;
     }
     const std::string path = find_geometry_file(folders, bone);
     if (path.empty()) return std::nullopt;
     try {
       meshes.push_back(read_bone(path));
+      scale_bone_mesh(meshes.back(), cut_segment.bone_scale(b));
     } catch (const ParseError& error) {
       // The reader's place and message, without its "error:" label: the printer adds one.
       throw std::invalid_argument("cannot cut bone " + bone + ": " + error.where().to_string() +

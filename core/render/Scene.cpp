@@ -117,7 +117,7 @@ struct ModelScene::Impl {
   vtkSmartPointer<vtkLookupTable> legend_colors;
 
   void build_bones(const Model& model, const std::string& model_folder);
-  void add_bone_actor(vtkPolyData* surface, int segment);
+  void add_bone_actor(vtkPolyData* surface, int segment, const Eigen::Vector3d& scale);
   void build_muscles(const Model& model);
   void build_frames(const Model& model);
   void build_markers(const Model& model);
@@ -163,12 +163,14 @@ void ModelScene::Impl::build_bones(const Model& model, const std::string& model_
   for (std::size_t s = 0; s < model.segments.size(); ++s) {
     segment_matrices[s] = vtkSmartPointer<vtkMatrix4x4>::New();
     const Segment& segment = model.segments[s];
-    for (const std::string& bone : segment.bone_files) {
+    for (std::size_t b = 0; b < segment.bone_files.size(); ++b) {
+      const std::string& bone = segment.bone_files[b];
+      const Eigen::Vector3d scale = segment.bone_scale(b);
       vtkSmartPointer<vtkPolyData> surface;
       // An osteotomy's fragments are in the model until it is saved.
       if (const auto made = model.made_bones.find(bone); made != model.made_bones.end()) {
         surface = to_poly_data(*made->second);
-        add_bone_actor(surface, static_cast<int>(s));
+        add_bone_actor(surface, static_cast<int>(s), scale);
         continue;
       }
       const std::string path = find_geometry_file(folders, bone);
@@ -190,18 +192,22 @@ void ModelScene::Impl::build_bones(const Model& model, const std::string& model_
                            " drawn without it");
         continue;
       }
-      add_bone_actor(surface, static_cast<int>(s));
+      add_bone_actor(surface, static_cast<int>(s), scale);
     }
   }
 }
 
-void ModelScene::Impl::add_bone_actor(vtkPolyData* surface, int segment) {
+void ModelScene::Impl::add_bone_actor(vtkPolyData* surface, int segment,
+                                      const Eigen::Vector3d& scale) {
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(surface);
   mapper->ScalarVisibilityOff();  // some VTP files carry arrays that are not colors
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   actor->SetUserMatrix(segment_matrices[segment]);
+  // The bone's scale factors, in the segment's frame: VTK applies the actor's own
+  // scale (about its origin, 0 0 0) before the user matrix.
+  actor->SetScale(scale.x(), scale.y(), scale.z());
   vtkProperty* p = actor->GetProperty();
   p->SetColor(kBoneColor.r, kBoneColor.g, kBoneColor.b);
   p->SetSpecular(0.15);

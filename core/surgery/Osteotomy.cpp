@@ -163,7 +163,11 @@ void share_bones(Model& result, const OsteotomyPlan& plan, int fragment,
   const std::vector<std::string> bones = result.segments[plan.segment].bone_files;
   const std::vector<BoneMesh>& moving = plan.moving_side > 0 ? cut.above : cut.below;
   const std::vector<BoneMesh>& fixed = plan.moving_side > 0 ? cut.below : cut.above;
+  const Segment original = result.segments[plan.segment];
   std::vector<std::string> fixed_files, moving_files;
+  // A cut bone's fragments are cut from the scaled bone (the cutter scales it), so they
+  // are not scaled again; a bone kept whole keeps its scale factors.
+  std::vector<Eigen::Vector3d> fixed_scales, moving_scales;
   for (std::size_t i = 0; i < bones.size(); ++i) {
     const bool has_moving = i < moving.size() && !moving[i].polygons.empty();
     const bool has_fixed = i < fixed.size() && !fixed[i].polygons.empty();
@@ -174,14 +178,24 @@ void share_bones(Model& result, const OsteotomyPlan& plan, int fragment,
       result.made_bones[goes] = std::make_shared<const BoneMesh>(moving[i]);
       fixed_files.push_back(stays);
       moving_files.push_back(goes);
+      fixed_scales.push_back(Eigen::Vector3d::Ones());
+      moving_scales.push_back(Eigen::Vector3d::Ones());
     } else if (has_moving) {
       moving_files.push_back(bones[i]);
+      moving_scales.push_back(original.bone_scale(i));
     } else {
       fixed_files.push_back(bones[i]);
+      fixed_scales.push_back(original.bone_scale(i));
     }
   }
   result.segments[plan.segment].bone_files = std::move(fixed_files);
   result.segments[fragment].bone_files = std::move(moving_files);
+  result.segments[plan.segment].bone_scales.clear();
+  result.segments[fragment].bone_scales.clear();
+  if (original.has_bone_scales()) {
+    result.segments[plan.segment].bone_scales = std::move(fixed_scales);
+    result.segments[fragment].bone_scales = std::move(moving_scales);
+  }
 }
 
 // Equilibrium fiber length, pennation and muscle-tendon length of every muscle at

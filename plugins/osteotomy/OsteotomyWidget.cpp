@@ -325,10 +325,13 @@ void OsteotomyWidget::loadBones() {
       bone_folders(session_->modelFolder().toStdString(), model.bone_path);
   std::vector<BoneMesh> bones;
   QStringList problems;
-  for (const std::string& bone : model.segments[s].bone_files) {
+  const Segment& segment = model.segments[s];
+  for (std::size_t b = 0; b < segment.bone_files.size(); ++b) {
+    const std::string& bone = segment.bone_files[b];
     // An osteotomy's fragments are in the model until it is saved.
     if (const auto made = model.made_bones.find(bone); made != model.made_bones.end()) {
       bones.push_back(*made->second);
+      scale_bone_mesh(bones.back(), segment.bone_scale(b));
       continue;
     }
     try {
@@ -338,6 +341,7 @@ void OsteotomyWidget::loadBones() {
         continue;
       }
       bones.push_back(read_bone_file(path));
+      scale_bone_mesh(bones.back(), segment.bone_scale(b));
     } catch (const std::exception& error) {  // ParseError: the file and line
       problems << QString::fromUtf8(error.what());
     }
