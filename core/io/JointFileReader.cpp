@@ -650,7 +650,8 @@ class JointFileParser {
         const char* form = wrap.shape == WrapShape::Ellipsoid ? "three numbers (x, y, z)"
                            : wrap.shape == WrapShape::Torus   ? "two numbers (inner, outer)"
                                                               : "one number";
-        ts_.fail(radius_where, what + ": a " + to_string(wrap.shape) + "'s radius is " + form +
+        const char* article = wrap.shape == WrapShape::Ellipsoid ? "an " : "a ";
+        ts_.fail(radius_where, what + ": " + article + to_string(wrap.shape) + "'s radius is " + form +
                                    ", found " + std::to_string(radius.size()));
       }
       switch (wrap.shape) {

@@ -223,20 +223,34 @@ class Reader {
 
   std::string body_name(int segment) { return model().segments[segment].name; }
 
-  void add_mesh(const pugi::xml_node& where, int segment, const std::string& file) {
+  void add_mesh(const pugi::xml_node& where, int segment, const std::string& file,
+                const Eigen::Vector3d& scale) {
     if (file.empty()) return;
-    model().segments[segment].bone_files.push_back(file);
+    Segment& s = model().segments[segment];
+    // Segment::bone_scales stays empty until a bone is scaled, then one per bone.
+    const bool scaled = scale != Eigen::Vector3d::Ones() || !s.bone_scales.empty();
+    if (scaled) s.bone_scales.resize(s.bone_files.size(), Eigen::Vector3d::Ones());
+    s.bone_files.push_back(file);
+    if (scaled) s.bone_scales.push_back(scale);
     mesh_nodes_.push_back({where, file});
   }
 
-  void warn_scale(const pugi::xml_node& n, const std::string& file) {
+  // A mesh's scale_factors (three numbers, none of them 0), or 1 1 1 when it has none.
+  Eigen::Vector3d mesh_scale(const pugi::xml_node& n, const std::string& file) {
     const std::vector<double> s = doc_.child_numbers(n, "scale_factors", 0);
+    if (s.empty()) return Eigen::Vector3d::Ones();
+    if (s.size() != 3) {
+      doc_.fail(n.child("scale_factors"),
+                "mesh " + file + ": <scale_factors> needs three numbers, not " +
+                    std::to_string(s.size()));
+    }
     for (double v : s) {
-      if (v != 1.0) {
-        doc_.warn(n, "mesh " + file + ": scale_factors are not applied to the bone");
-        return;
+      if (v == 0.0) {
+        doc_.fail(n.child("scale_factors"),
+                  "mesh " + file + ": a scale factor of 0 would flatten the bone");
       }
     }
+    return Eigen::Vector3d(s[0], s[1], s[2]);
   }
 
   void read_attached_geometry(const pugi::xml_node& set, int segment) {
@@ -244,8 +258,7 @@ class Reader {
       if (!is_element(g)) continue;
       if (named(g, "Mesh")) {
         const std::string file = Document::child_text(g, "mesh_file");
-        warn_scale(g, file);
-        add_mesh(g, segment, file);
+        add_mesh(g, segment, file, mesh_scale(g, file));
       } else {
         doc_.warn(g, "<" + std::string(g.name()) + "> geometry of body " + body_name(segment) +
                          " is not imported (only meshes are)");
@@ -253,14 +266,17 @@ class Reader {
     }
   }
 
+  // 3.x: the VisibleObject's scale_factors scale all its geometry, each
+  // DisplayGeometry's its own file on top of that.
   void read_visible_object(const pugi::xml_node& visible, int segment) {
+    const Eigen::Vector3d all = mesh_scale(visible, "of body " + body_name(segment));
     for (const std::string& file : Document::words(visible.child("geometry_files"))) {
-      add_mesh(visible.child("geometry_files"), segment, file);
+      add_mesh(visible.child("geometry_files"), segment, file, all);
     }
     for (pugi::xml_node g : visible.child("GeometrySet").child("objects").children()) {
       if (!is_element(g)) continue;
       const std::string file = Document::child_text(g, "geometry_file");
-      warn_scale(g, file);
+      const Eigen::Vector3d scale = all.cwiseProduct(mesh_scale(g, file));
       const std::vector<double> t = doc_.child_numbers(g, "transform", 0);
       for (double v : t) {
         if (v != 0.0) {
@@ -268,7 +284,7 @@ class Reader {
           break;
         }
       }
-      add_mesh(g, segment, file);
+      add_mesh(g, segment, file, scale);
     }
   }
 

@@ -310,6 +310,104 @@ TEST_F(WrapFiles, OsimWriterPutsWrapObjectsOnTheirBodiesAndPathWrapsOnTheirMuscl
   EXPECT_EQ(wraps["gastroc"], std::vector<std::string>{"tendon_ring midpoint -1 3"});
 }
 
+// ---- round trips through OpenSim's format ------------------------------------------------
+
+// What a wrap round trip through .osim keeps: everything but the SIMM-only wrapmethod
+// of an object and its visibility (OpenSim's files hold neither).
+CompareOptions through_osim() {
+  CompareOptions options;
+  options.compare_wrap_display = false;
+  return options;
+}
+
+// The wrap objects and muscle wraps of a model, as comparable text, for messages.
+std::vector<std::string> wrap_differences(const Model& a, const Model& b) {
+  std::vector<std::string> wraps;
+  for (const std::string& d : compare_models(a, b, through_osim())) {
+    if (d.find("wrap") != std::string::npos) wraps.push_back(d);
+  }
+  return wraps;
+}
+
+TEST_F(WrapFiles, SimmToOsimToOsimAndBackToSimmKeepsEveryWrapAndLength) {
+  const Model simm = load_model(fixture_joint_file()).model;
+  export_osim(simm, path("once.osim"));
+  const Model once = load_model(path("once.osim")).model;
+  EXPECT_EQ(joined(wrap_differences(simm, once)), "");
+  ASSERT_EQ(once.wrap_objects.size(), simm.wrap_objects.size());
+  export_osim(once, path("twice.osim"));
+  const Model twice = load_model(path("twice.osim")).model;
+  EXPECT_EQ(joined(compare_models(once, twice, through_osim())), "");
+  const SavedFiles saved = save_model(twice, dir_.string(), "back");
+  const Model back = load_model(saved.joint_file).model;
+  EXPECT_EQ(joined(wrap_differences(simm, back)), "");
+  // Bone scale factors go both ways too.
+  EXPECT_EQ(back.segments[back.find_segment("femur")].bone_scale(0),
+            Eigen::Vector3d(1.5, 0.5, 2.0));
+  EXPECT_LE(largest_length_difference(simm, once, 20), 1e-12);
+  EXPECT_LE(largest_length_difference(simm, back, 20), 1e-12);
+}
+
+// An OpenSim model: read, written to .osim and read again; written to SIMM's files
+// and read again, then to .osim and read again. Every wrap object and muscle wrap is
+// kept, and so is every muscle's length.
+void check_opensim_round_trips(const std::string& name, std::size_t objects, std::size_t wraps,
+                               const fs::path& dir) {
+  const std::string file = test::shared_data_dir() + "/opensim-models/" + name;
+  if (!fs::exists(file)) GTEST_SKIP() << file << " is absent (../shared/data)";
+  const Model original = load_model(file).model;
+  std::size_t wrap_count = 0;
+  for (const Muscle& m : original.muscles) wrap_count += m.wraps.size();
+  EXPECT_EQ(original.wrap_objects.size(), objects);
+  EXPECT_EQ(wrap_count, wraps);
+
+  export_osim(original, (dir / "osim.osim").string());
+  const Model osim = load_model((dir / "osim.osim").string()).model;
+  EXPECT_EQ(joined(wrap_differences(original, osim)), "") << "through .osim";
+  EXPECT_LE(largest_length_difference(original, osim, 10), 1e-12) << "through .osim";
+
+  const SavedFiles saved = save_model(original, (dir / "simm").string(), "model");
+  const Model simm = load_model(saved.joint_file).model;
+  EXPECT_EQ(joined(wrap_differences(original, simm)), "") << "through SIMM";
+  export_osim(simm, (dir / "back.osim").string());
+  const Model back = load_model((dir / "back.osim").string()).model;
+  EXPECT_EQ(joined(wrap_differences(original, back)), "") << "through SIMM and back";
+  EXPECT_LE(largest_length_difference(original, back, 10), 1e-12) << "through SIMM and back";
+  // The meshes' scale factors survive both ways.
+  for (std::size_t s = 0; s < original.segments.size(); ++s) {
+    const Segment& a = original.segments[s];
+    const int k = back.find_segment(a.name);
+    ASSERT_GE(k, 0) << a.name;
+    for (std::size_t b = 0; b < a.bone_files.size(); ++b) {
+      EXPECT_EQ(a.bone_scale(b), back.segments[k].bone_scale(b)) << a.name << " " << a.bone_files[b];
+    }
+  }
+}
+
+TEST_F(WrapFiles, Rajagopal2016KeepsItsFortyCylindersAndFortySixPathWrapsEveryWay) {
+  check_opensim_round_trips("Rajagopal2016.osim", 40, 46, dir_);
+}
+
+TEST_F(WrapFiles, Arm26KeepsItsCylindersEllipsoidsAndSevenPathWrapsEveryWay) {
+  check_opensim_round_trips("arm26.osim", 4, 7, dir_);
+}
+
+TEST_F(WrapFiles, OpenSimMeshScaleFactorsAreAppliedToTheBones) {
+  const std::string file = test::shared_data_dir() + "/opensim-models/Rajagopal2016.osim";
+  if (!fs::exists(file)) GTEST_SKIP() << file << " is absent (../shared/data)";
+  const LoadedModel loaded = load_model(file);
+  const Model& m = loaded.model;
+  const Segment& hand = m.segments[m.find_segment("hand_r")];
+  ASSERT_FALSE(hand.bone_files.empty());
+  for (std::size_t b = 0; b < hand.bone_files.size(); ++b) {
+    EXPECT_EQ(hand.bone_scale(b), Eigen::Vector3d::Constant(0.84999999999999998)) << b;
+  }
+  EXPECT_EQ(m.segments[m.find_segment("femur_r")].bone_scale(0), Eigen::Vector3d::Ones());
+  for (const std::string& warning : loaded.warnings) {
+    EXPECT_EQ(warning.find("scale_factors are not applied"), std::string::npos) << warning;
+  }
+}
+
 // ---- bone scale factors ---------------------------------------------------------------
 
 TEST_F(WrapFiles, ASimmSegmentsScaleScalesItsBonesWhereverTheyAreRead) {
