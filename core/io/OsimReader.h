@@ -5,7 +5,7 @@
 // What maps to the model, exactly:
 //   * Ground is the root segment "ground"; each Body is a segment of that name, its
 //     meshes (attached_geometry Mesh mesh_file, or 3.x VisibleObject geometry files)
-//     its bone files, its MarkerSet markers its markers.
+//     its bone files, scaled by their scale_factors, its MarkerSet markers its markers.
 //   * A CustomJoint's SpatialTransform (Simbody's function-based mobilizer: the three
 //     rotations body-fixed, R = R1 R2 R3, then the three translations along the parent
 //     frame's axes) is our joint with order `t r1 r2 r3`. A translation axis that is

@@ -284,11 +284,33 @@ class OsimWriter {
 
   // A CustomJoint with the given rotations (dof indices, in order) and, when
   // `translate`, the joint's translation.
-  void add_custom_joint(const Joint& joint, const std::string& name, const std::string& parent,
+  // A translation `constant + function` (what the reader makes of a parent offset frame
+  // and a translating TransformAxis) goes back to that form: the constants on a
+  // PhysicalOffsetFrame of the parent, the functions on the axes.
+  void add_custom_joint(const Joint& given, const std::string& name, const std::string& parent,
                         const std::string& child, const std::vector<int>& rotations,
                         bool translate) {
+    Joint joint = given;
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+    for (int k = 0; translate && k < 3; ++k) {
+      std::vector<DofTerm>& terms = joint.dofs[kTx + k].terms;
+      if (terms.size() == 2 && terms[0].kind == DofTerm::Kind::Constant &&
+          terms[1].kind == DofTerm::Kind::Function) {
+        offset[k] = terms[0].constant;
+        terms.erase(terms.begin());
+      }
+    }
     pugi::xml_node node = named_child(joints_, "CustomJoint", name);
-    add_text(node, "socket_parent_frame", parent);
+    if (offset != Eigen::Vector3d::Zero()) {
+      const std::string frame = name + "_parent_offset";
+      add_text(node, "socket_parent_frame", frame);
+      pugi::xml_node offset_frame = named_child(node.append_child("frames"), "PhysicalOffsetFrame", frame);
+      add_text(offset_frame, "socket_parent", parent);
+      add_text(offset_frame, "translation", vector_text(offset));
+      add_text(offset_frame, "orientation", "0 0 0");
+    } else {
+      add_text(node, "socket_parent_frame", parent);
+    }
     add_text(node, "socket_child_frame", child);
     pugi::xml_node coordinates = node.append_child("coordinates");
     pugi::xml_node transform = node.append_child("SpatialTransform");

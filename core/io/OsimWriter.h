@@ -20,7 +20,11 @@
 //     identity LinearFunction, which the reader folds back.
 //   * Muscles are Schutte1993Muscle_Deprecated, the muscle that carries SIMM's curves
 //     as functions; path points are PathPoint, ConditionalPathPoint (one range) and
-//     MovingPathPoint. Markers go to the MarkerSet, bone files to Mesh elements.
+//     MovingPathPoint. Markers go to the MarkerSet, bone files to Mesh elements
+//     (with their scale_factors).
+//   * Wrap objects go to their body's (or Ground's) WrapObjectSet as WrapSphere,
+//     WrapCylinder, WrapEllipsoid or WrapTorus; a muscle's wraps to its
+//     GeometryPath's PathWrapSet, each PathWrap with its object, method and range.
 // Refused, with the reason (std::invalid_argument): a dof that is a sum of several
 // terms, a step function, a joint listed child first, a path point with more than one
 // range, a coordinate that no joint uses.

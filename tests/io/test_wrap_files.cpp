@@ -158,7 +158,9 @@ TEST_F(WrapFiles, EveryQuadrantSpellingReadsAsItsAxisAndSign) {
   for (const auto& [name, quadrant] : expected) {
     const WrapQuadrant& q = object(m, name).quadrant;
     EXPECT_EQ(q.sign, quadrant.sign) << name;
-    if (quadrant.sign != 0) EXPECT_EQ(q.axis, quadrant.axis) << name;
+    if (quadrant.sign != 0) {
+      EXPECT_EQ(q.axis, quadrant.axis) << name;
+    }
   }
 }
 
