@@ -46,6 +46,34 @@ class OsteotomyBones : public ::testing::Test {
   Model model_;
 };
 
+// A scaled bone (OpenSim's Mesh scale_factors, SIMM's segment `scale`) is cut as it
+// is drawn: scaled. The fragments hold the scaled surface and carry no scale.
+TEST_F(OsteotomyBones, AScaledBoneIsCutScaledAndItsFragmentsAreNotScaledAgain) {
+  const BoneMesh femur = read_bone_file(model_.folder + "/bones/r_femur.asc");
+  Segment& segment = model_.segments[model_.find_segment("femur")];
+  ASSERT_EQ(segment.bone_files.size(), 1u);
+  segment.bone_scales = {Eigen::Vector3d(1.0, 1.5, 1.0)};
+  SurgerySession session(model_, cut_segment_bones);
+  session.apply(derotation());
+  const Model& cut = session.model();
+  const Segment& fixed = cut.segments[cut.find_segment("femur")];
+  const Segment& fragment = cut.segments[cut.find_segment("distal_femur")];
+  ASSERT_EQ(fixed.bone_files.size(), 1u);
+  ASSERT_EQ(fragment.bone_files.size(), 1u);
+  EXPECT_EQ(fixed.bone_scale(0), Eigen::Vector3d::Ones());
+  EXPECT_EQ(fragment.bone_scale(0), Eigen::Vector3d::Ones());
+  double volume = 0.0;
+  for (const auto& [name, mesh] : cut.made_bones) volume += enclosed_volume(*mesh);
+  EXPECT_NEAR(volume, 1.5 * enclosed_volume(femur), 0.005 * 1.5 * enclosed_volume(femur));
+  // The scaled femur reaches 1.5 times as far down its shaft.
+  double lowest = 0.0, lowest_scaled = 0.0;
+  for (const Eigen::Vector3d& v : femur.vertices) lowest = std::min(lowest, v.y());
+  for (const Eigen::Vector3d& v : cut.made_bones.at(fragment.bone_files[0])->vertices) {
+    lowest_scaled = std::min(lowest_scaled, v.y());
+  }
+  EXPECT_NEAR(lowest_scaled, 1.5 * lowest, 1e-12);
+}
+
 TEST_F(OsteotomyBones, FemoralCutSplitsTheFemurIntoTwoClosedFragments) {
   const BoneMesh femur = read_bone_file(model_.folder + "/bones/r_femur.asc");
   SurgerySession session(model_, cut_segment_bones);
