@@ -371,9 +371,15 @@ void check_opensim_round_trips(const std::string& name, std::size_t objects, std
   const SavedFiles saved = save_model(original, (dir / "simm").string(), "model");
   const Model simm = load_model(saved.joint_file).model;
   EXPECT_EQ(joined(wrap_differences(original, simm)), "") << "through SIMM";
+  // SIMM to SIMM: the whole model, exactly.
+  const SavedFiles again = save_model(simm, (dir / "simm_again").string(), "model");
+  const Model simm_again = load_model(again.joint_file).model;
+  EXPECT_EQ(joined(compare_models(simm, simm_again)), "") << "SIMM to SIMM";
+  EXPECT_LE(largest_length_difference(simm, simm_again, 10), 1e-12) << "SIMM to SIMM";
   export_osim(simm, (dir / "back.osim").string());
   const Model back = load_model((dir / "back.osim").string()).model;
   EXPECT_EQ(joined(wrap_differences(original, back)), "") << "through SIMM and back";
+  EXPECT_LE(largest_length_difference(original, simm, 10), 1e-12) << "through SIMM";
   EXPECT_LE(largest_length_difference(original, back, 10), 1e-12) << "through SIMM and back";
   // The meshes' scale factors survive both ways.
   for (std::size_t s = 0; s < original.segments.size(); ++s) {
