@@ -95,7 +95,8 @@ TEST(WrapEllipsoid, Arm26BicepsLongHeadMatchesOpenSim) {
   const Eigen::Matrix3d rotation = wrap::wrap_rotation(object);
 
   int compared = 0, inside = 0;
-  double worst = 0.0, worst_arm = 0.0;
+  double worst = 0.0, worst_arm = 0.0, worst_self = 0.0;
+  int self_checked = 0;
   for (const auto& pose : ref["poses"]) {
     const auto& values = pose["muscles"]["BIClong"];
     const auto active = values["active_wraps"].get<std::vector<std::string>>();
@@ -134,13 +135,15 @@ TEST(WrapEllipsoid, Arm26BicepsLongHeadMatchesOpenSim) {
     // The moment arm -dL/dq with the wrap's part from the shape's exact gradient:
     // L = (straight path) - |P1 - P2| + L_w(P1, P2), and only the points' motion
     // (smooth kinematics) by central differences. Against OpenSim's slope of its own
-    // length (moment_arm_fd) to the issue's 1e-4 m for an ellipsoid.
+    // length (moment_arm_fd): the issue allows 1e-4 m for an ellipsoid; they agree to
+    // 5e-7 m (OpenSim's tangent points stop short of exact), so ask for 5e-6 m.
     const Eigen::Matrix<double, 1, 6> grad = test::wrapped_length_gradient(s, p1, p2);
     for (const auto& [name, expected_arm] : values["moment_arm_fd"].items()) {
       const int c = model.find_coordinate(name);
       const double h = 1e-6;
       State moved = state;
-      double straight[2];
+      double straight[2], total[2];
+      int pieces[2];
       Eigen::Vector3d ends[2][2];
       for (int side = 0; side < 2; ++side) {
         moved.q[c] = state.q[c] + (side == 0 ? h : -h);
@@ -153,12 +156,23 @@ TEST(WrapEllipsoid, Arm26BicepsLongHeadMatchesOpenSim) {
         for (int e = 0; e < 2; ++e)
           ends[side][e] = rotation.transpose() * (b.inverse().apply(at[first + e]) - object.translation);
         straight[side] = sum - (ends[side][1] - ends[side][0]).norm();
+        const WrapSolution w = wrap::wrap_ellipsoid(object, m.wraps[0].method, ends[side][0], ends[side][1]);
+        total[side] = straight[side] + w.wrapped_length(ends[side][0], ends[side][1]);
+        pieces[side] = w.pieces;
       }
       Eigen::Matrix<double, 6, 1> dp;
       dp << (ends[0][0] - ends[1][0]) / (2 * h), (ends[0][1] - ends[1][1]) / (2 * h);
       const double slope = (straight[0] - straight[1]) / (2 * h) + grad * dp;
-      EXPECT_NEAR(-slope, expected_arm.get<double>(), 1e-4) << "pose " << pose["index"] << " " << name;
+      EXPECT_NEAR(-slope, expected_arm.get<double>(), 5e-6) << "pose " << pose["index"] << " " << name;
       worst_arm = std::max(worst_arm, std::abs(-slope - expected_arm.get<double>()));
+      // And the slope of ReconSim's own length, where the stencil keeps the number of
+      // chords (a change of it is a step of ~1e-8 m, which a difference of 2e-6 rad
+      // would turn into a slope error of ~1e-2).
+      if (pieces[0] == s.pieces && pieces[1] == s.pieces) {
+        EXPECT_NEAR(slope, (total[0] - total[1]) / (2 * h), 1e-7) << "pose " << pose["index"] << " " << name;
+        worst_self = std::max(worst_self, std::abs(slope - (total[0] - total[1]) / (2 * h)));
+        ++self_checked;
+      }
     }
     ++compared;
   }
@@ -166,8 +180,9 @@ TEST(WrapEllipsoid, Arm26BicepsLongHeadMatchesOpenSim) {
   EXPECT_EQ(inside, 13);  // the others start inside the ellipsoid
   std::printf(
       "BIClong over BIClonghh: %d poses, largest |L - L_OpenSim| = %.3g m, largest |r - "
-      "r_OpenSim_fd| = %.3g m\n",
-      compared, worst, worst_arm);
+      "r_OpenSim_fd| = %.3g m; against its own length's slope, %d stencils, largest %.3g m\n",
+      compared, worst, worst_arm, self_checked, worst_self);
+  EXPECT_GT(self_checked, 40);
 }
 
 // A ball-shaped ellipsoid: every method's plane holds the centre, so its section is
@@ -286,6 +301,9 @@ TEST(WrapEllipsoid, DerivativesMatchFiniteDifferences) {
       {{0.035, 0.02, 0.02}, {1, -1}, {-0.06, 0.004, 0.002}, {0.05, 0.006, -0.003}},
       {{0.025, 0.02, 0.015}, {2, +1}, {0.004, -0.05, -0.003}, {0.01, 0.045, 0.001}},
       {{0.03, 0.015, 0.02}, {}, {-0.021, -0.028, 0.032}, {0.03, 0.02, -0.02}},
+      // arm26's BIClong over BIClonghh at a pose of the reference data: hybrid blends
+      // Frans' point with the fan's and the quadrant flips c1 by the fan's weight.
+      {{0.025, 0.02, 0.02}, {1, -1}, {0.00485725, 0.02877447, 0.01594435}, {-0.00317657, -0.01942309, -0.01223152}},
   };
   int i = 0;
   for (const Case& c : cases) {

@@ -343,7 +343,7 @@ EllipsoidWrap<T> construct(const WrapObject& object, WrapMethod method, const V3
 
   V3<T> c1;
   bool fan_weighted = false;
-  double fan_weight = 0.0;
+  T fan_weight(0.0);  // depends on P1 and P2 through the blend
   if (method == WrapMethod::Midpoint) {
     c1 = closest_on_ellipsoid(ax, (x1 + x2) * T(0.5));
   } else {
@@ -374,11 +374,11 @@ EllipsoidWrap<T> construct(const WrapObject& object, WrapMethod method, const V3
       fan_weighted = true;
       if (value(mu) <= kMuBlendMin) {
         c1 = fan_point;
-        fan_weight = 1.0;
+        fan_weight = T(1.0);
       } else {
         const T blend = (mu - kMuBlendMin) / (kMuBlendMax - kMuBlendMin);
         c1 = closest_on_ellipsoid(ax, c1 * blend + fan_point * (T(1.0) - blend));
-        fan_weight = 1.0 - value(blend);
+        fan_weight = T(1.0) - blend;
       }
     }
   }
@@ -397,8 +397,9 @@ EllipsoidWrap<T> construct(const WrapObject& object, WrapMethod method, const V3
     // tolerance, which is never true: there is no blend then, as here.)
     c1[q.axis] = -c1[q.axis];
     start1 = start2 = c1;
-    if (fan_weighted && std::min(fan_weight, 1.0) > 0.0) {
-      c1[q.axis] = c1[q.axis] * (1.0 - std::min(fan_weight, 1.0));
+    if (fan_weighted && value(fan_weight) > 1.0) fan_weight = T(1.0);
+    if (fan_weighted && value(fan_weight) > 0.0) {
+      c1[q.axis] = c1[q.axis] * (T(1.0) - fan_weight);
       c1 = closest_on_ellipsoid(ax, c1);
     }
   }
