@@ -53,17 +53,6 @@ json read_json(const fs::path& path) {
   return json::parse(in);
 }
 
-// Whether the ellipsoid is computed yet: a segment straight through a unit
-// ellipsoid's centre must wrap it.
-bool ellipsoids_computed() {
-  WrapObject e;
-  e.shape = WrapShape::Ellipsoid;
-  e.dimensions = Eigen::Vector3d(0.03, 0.02, 0.02);
-  return wrap::wrap_ellipsoid(e, WrapMethod::Hybrid, Eigen::Vector3d(-0.1, 0.001, 0.002),
-                              Eigen::Vector3d(0.1, 0.0, -0.001))
-      .wraps();
-}
-
 // The discrete state of a muscle's path at a pose: its active points, which wraps
 // touch on which segment, each arc's chord count and whether a cylinder is a
 // geodesic. A change of it within a stencil is an event the length jumps or kinks at.
@@ -173,7 +162,6 @@ void check_file(const fs::path& file) {
   const std::string model_file = ref.at("model").get<std::string>();
   const std::string stem = file.filename().string();
   const Model model = read_osim(model_dir() + "/" + model_file).model;
-  const bool have_ellipsoid = ellipsoids_computed();
   const std::vector<Coupler> couplers = read_couplers(ref, model_dir() + "/" + model_file, model);
 
   std::map<std::string, int> coordinate;
@@ -199,9 +187,9 @@ void check_file(const fs::path& file) {
   }
 
   Figures none, cylinder, ellipsoid, several;
-  double worst_beyond_stale = 0, worst_arc = 0;
+  double worst_beyond_stale = 0, worst_arc = 0, worst_ellipsoid_path_arc = 0;
   int beyond_stale = 0;
-  int skipped_ellipsoid = 0, skipped_missing = 0, contact_mismatch = 0;
+  int skipped_missing = 0, contact_mismatch = 0;
   int fd_checked = 0, fd_excluded = 0, zeros_checked = 0;
   double fd_worst = 0;
   std::string fd_worst_where;
@@ -259,15 +247,6 @@ void check_file(const fs::path& file) {
       }
       bool any_ellipsoid = false;
       for (const auto& w : active) any_ellipsoid |= wrap_type.at(w) == "WrapEllipsoid";
-      // Paths that meet an ellipsoid anywhere need it computed.
-      bool path_has_ellipsoid = any_ellipsoid;
-      for (const auto& pw : ref.at("muscle_params").at(name).at("path_wraps")) {
-        path_has_ellipsoid |= pw.at("type").get<std::string>() == "WrapEllipsoid";
-      }
-      if (path_has_ellipsoid && !have_ellipsoid) {
-        ++skipped_ellipsoid;
-        continue;
-      }
       if (ours != theirs) ++contact_mismatch;
       if (active.size() >= 2) {
         // OpenSim's length here mixes straight pieces ending on cached tangent points
@@ -283,6 +262,14 @@ void check_file(const fs::path& file) {
         for (const WrapContact& c : wrap_contacts(model, m, state)) {
           const std::string& object = model.wrap_objects[c.object].name;
           const double d = std::abs(c.arc - values.at("wrap_arc_length").at(object).get<double>());
+          // Over cylinders only, OpenSim's final arcs are its converged iteration's,
+          // and ours agree with them. Where an ellipsoid is on the path (arm26's
+          // TRIlong), OpenSim's arcs differ from ours by up to 2 mm: reported, not
+          // asserted (docs/wrapping.md).
+          if (any_ellipsoid) {
+            worst_ellipsoid_path_arc = std::max(worst_ellipsoid_path_arc, d);
+            continue;
+          }
           worst_arc = std::max(worst_arc, d);
           EXPECT_LT(d, 5e-5) << where << " arc on " << object;
         }
@@ -364,10 +351,10 @@ void check_file(const fs::path& file) {
                 "wrap_point_stale_m + 1e-5; max |arc - OpenSim's final arc| %.3g m\n",
                 s, worst_beyond_stale, beyond_stale, worst_arc);
   }
-  if (skipped_ellipsoid) {
-    std::printf("  %-22s SKIPPED %d wrapped muscle-poses on paths with an ellipsoid (not yet "
-                "computed)\n",
-                s, skipped_ellipsoid);
+  if (worst_ellipsoid_path_arc > 0) {
+    std::printf("  %-22s several wraps with an ellipsoid: max |arc - OpenSim's final arc| %.3g m "
+                "(not asserted)\n",
+                s, worst_ellipsoid_path_arc);
   }
   if (skipped_missing) {
     std::printf("  %-22s SKIPPED %d wrapped muscle-poses whose wraps the reader did not give\n",
