@@ -362,6 +362,8 @@ void check_file(const fs::path& file) {
   }
   std::printf("  %-22s contacts differing from OpenSim's active wraps: %d\n", s,
               contact_mismatch);
+  EXPECT_EQ(skipped_missing, 0) << "the reader gives every PathWrap of the file";
+  EXPECT_EQ(contact_mismatch, 0) << "the wraps touching are OpenSim's active wraps";
   std::printf("  %-22s -dL/dq self-check: %d stencils, max |r + dL/dq| %.3g m (%s); %d "
               "excluded as straddling an event\n",
               s, fd_checked, fd_worst, fd_worst_where.c_str(), fd_excluded);
