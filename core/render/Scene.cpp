@@ -112,6 +112,7 @@ struct ModelScene::Impl {
   };
   std::vector<DrawnWrap> wraps;
   std::vector<WrapObject> drawn_wrap_objects;  // as the meshes were made
+  std::vector<char> hidden_segment;  // per segment: its wraps hidden (hide_wraps)
 
   // Path points: one glyph set for all muscles; masked when inactive or hidden.
   vtkSmartPointer<vtkPolyData> point_data;
@@ -378,7 +379,7 @@ void ModelScene::Impl::update_wraps(const Model& model, const State& state) {
       }
     }
   }
-  std::vector<char> hidden_segment(model.segments.size(), 0);
+  hidden_segment.assign(model.segments.size(), 0);
   for (const std::string& name : options.hide_wraps) {
     const int segment = model.find_segment(name);
     if (segment >= 0) hidden_segment[segment] = 1;
