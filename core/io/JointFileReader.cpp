@@ -221,8 +221,8 @@ class JointFileParser {
           const Token& value = ts_.peek("a scale factor");
           scale[i] = ts_.next_number("a scale factor");
           if (scale[i] == 0.0) {
-            ts_.fail(value.where, "segment " + segment.name +
-                                      ": a scale factor of 0 would flatten its bones");
+            ts_.fail(value.where,
+                     "segment " + segment.name + ": a scale factor of 0 would flatten its bones");
           }
         }
       } else if (t.text == "name:" || t.text == "name") {
@@ -527,7 +527,6 @@ class JointFileParser {
     }
   }
 
-
   // ---- wrap objects ------------------------------------------------------------
 
   // `beginwrapobject NAME` ... `endwrapobject`: SIMM's keywords, one per line, in any
@@ -554,8 +553,7 @@ class JointFileParser {
     const std::string what = "wrap object " + wrap.name;
     auto rotation_form = [&](const Token& t, Rotation form) {
       if (rotation != Rotation::None && !(rotation == Rotation::AxisAngle && form == rotation)) {
-        ts_.fail(t.where, what + ": its rotation is given twice (at " +
-                              rotation_where.to_string() +
+        ts_.fail(t.where, what + ": its rotation is given twice (at " + rotation_where.to_string() +
                               "); give one of xyz_body_rotation, xyz_space_rotation, or "
                               "rotationaxis with rotationangle");
       }
@@ -595,8 +593,8 @@ class JointFileParser {
       } else if (t.text == "wrapmethod") {
         const Token& method = ts_.next("a wrap method");
         if (!parse_wrap_method(method.text, wrap.method)) {
-          ts_.fail(method.where, what + ": unknown wrapmethod '" + method.text +
-                                     "' (hybrid, midpoint or axial)");
+          ts_.fail(method.where,
+                   what + ": unknown wrapmethod '" + method.text + "' (hybrid, midpoint or axial)");
         }
       } else if (t.text == "rotation") {
         ts_.fail(t.where, what + ": SIMM renamed 'rotation' to 'xyz_body_rotation' (degrees)");
@@ -651,13 +649,17 @@ class JointFileParser {
                            : wrap.shape == WrapShape::Torus   ? "two numbers (inner, outer)"
                                                               : "one number";
         const char* article = wrap.shape == WrapShape::Ellipsoid ? "an " : "a ";
-        ts_.fail(radius_where, what + ": " + article + to_string(wrap.shape) + "'s radius is " + form +
-                                   ", found " + std::to_string(radius.size()));
+        ts_.fail(radius_where, what + ": " + article + to_string(wrap.shape) + "'s radius is " +
+                                   form + ", found " + std::to_string(radius.size()));
       }
       switch (wrap.shape) {
         case WrapShape::Sphere:
-        case WrapShape::Cylinder: wrap.radius = radius[0]; break;
-        case WrapShape::Ellipsoid: wrap.dimensions = Eigen::Vector3d(radius[0], radius[1], radius[2]); break;
+        case WrapShape::Cylinder:
+          wrap.radius = radius[0];
+          break;
+        case WrapShape::Ellipsoid:
+          wrap.dimensions = Eigen::Vector3d(radius[0], radius[1], radius[2]);
+          break;
         case WrapShape::Torus:
           wrap.inner_radius = radius[0];
           wrap.outer_radius = radius[1];
@@ -670,10 +672,12 @@ class JointFileParser {
     }
     const double per_degree = radians_to_degrees(1.0);
     switch (rotation) {
-      case Rotation::None: break;
+      case Rotation::None:
+        break;
       case Rotation::Body:
         // Kept as written (no matrix in between), so that it reads back bit for bit.
-        for (int i = 0; i < 3; ++i) wrap.xyz_body_rotation[i] = from_file_units(angles[i], per_degree);
+        for (int i = 0; i < 3; ++i)
+          wrap.xyz_body_rotation[i] = from_file_units(angles[i], per_degree);
         break;
       case Rotation::Space: {
         // Space-fixed x, then y, then z: R = Rz(c) Ry(b) Rx(a).

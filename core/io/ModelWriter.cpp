@@ -78,8 +78,7 @@ void write_wrap_object(std::ostream& out, const Model& model, const WrapObject& 
       break;
   }
   // SIMM spells the unconstrained quadrant "none" (it knows no "all").
-  out << "quadrant " << (wrap.quadrant.constrained() ? to_string(wrap.quadrant) : "none")
-      << "\n";
+  out << "quadrant " << (wrap.quadrant.constrained() ? to_string(wrap.quadrant) : "none") << "\n";
   out << "wrapmethod " << to_string(wrap.method) << "\n";
   out << "active " << (wrap.active ? "yes" : "no") << "\n";
   if (!wrap.visible) out << "visible no\n";

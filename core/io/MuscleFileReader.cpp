@@ -119,13 +119,15 @@ class MuscleFileParser {
         muscle.extra_parameters.emplace_back(t.text, ts_.next_number(t.text.c_str()));
       } else if (t.text == "wrapobject") {
         if (is_default) {
-          ts_.fail(t.where, "the defaultmuscle cannot wrap: other muscles do not inherit wraps; "
-                            "give each muscle its own 'wrapobject' lines");
+          ts_.fail(t.where,
+                   "the defaultmuscle cannot wrap: other muscles do not inherit wraps; "
+                   "give each muscle its own 'wrapobject' lines");
         }
         parse_wrap(t, muscle);
       } else if (t.text == "wrapobjects") {
-        ts_.fail(t.where, "SIMM renamed 'wrapobjects' to 'wrapobject': one line per wrap, "
-                          "'wrapobject NAME [hybrid|midpoint|axial] [range START END]'");
+        ts_.fail(t.where,
+                 "SIMM renamed 'wrapobjects' to 'wrapobject': one line per wrap, "
+                 "'wrapobject NAME [hybrid|midpoint|axial] [range START END]'");
       } else if (t.text == "beginmuscle") {
         ts_.fail(t.where,
                  "'beginmuscle' inside muscle " + muscle.name + ": 'endmuscle' is missing");
@@ -243,10 +245,10 @@ class MuscleFileParser {
     if (wrap.object < 0) {
       std::string known;
       for (const WrapObject& o : model_.wrap_objects) known += (known.empty() ? "" : ", ") + o.name;
-      ts_.fail(name.where, what + " wraps over '" + name.text +
-                               "', which the joint file does not define" +
-                               (known.empty() ? " (it defines no wrap objects)"
-                                              : " (it defines " + known + ")"));
+      ts_.fail(
+          name.where,
+          what + " wraps over '" + name.text + "', which the joint file does not define" +
+              (known.empty() ? " (it defines no wrap objects)" : " (it defines " + known + ")"));
     }
     wrap.method = model_.wrap_objects[wrap.object].method;
     if (ts_.same_line(keyword) && !ts_.next_is("range")) {
@@ -272,9 +274,10 @@ class MuscleFileParser {
         const char* last = value.text.data() + value.text.size();
         const auto result = std::from_chars(value.text.data(), last, n);
         if (result.ec != std::errc() || result.ptr != last || n == 0) {
-          ts_.fail(value.where, what + ": a wrap range's ends are path point numbers from 1 "
-                                       "(or -1 for the first or last point), found '" +
-                                       value.text + "'");
+          ts_.fail(value.where, what +
+                                    ": a wrap range's ends are path point numbers from 1 "
+                                    "(or -1 for the first or last point), found '" +
+                                    value.text + "'");
         }
         *end = n < 1 ? -1 : n;
       }
@@ -302,8 +305,10 @@ class MuscleFileParser {
         }
       }
       if (w.first > 0 && w.last > 0 && w.first >= w.last) {
-        ts_.fail(at, "muscle " + muscle.name + ": a wrap range runs from a point to a later one; "
-                     "found range " + std::to_string(w.first) + " " + std::to_string(w.last));
+        ts_.fail(at, "muscle " + muscle.name +
+                         ": a wrap range runs from a point to a later one; "
+                         "found range " +
+                         std::to_string(w.first) + " " + std::to_string(w.last));
       }
     }
   }
@@ -315,8 +320,7 @@ class MuscleFileParser {
       // A muscle's keyword is no group name: the list ran on past a missing endgroups.
       if (t.text.rfind("begin", 0) == 0 || t.text == "endmuscle" || t.text == "endpoints" ||
           t.text == "(" || t.text == ")" || t.text == "," || t.text == "wrapobject" ||
-          find_parameter(t.text) ||
-          is_kept_unused(t.text)) {
+          find_parameter(t.text) || is_kept_unused(t.text)) {
         ts_.fail(t.where,
                  "'endgroups' is missing in muscle " + muscle.name + " (found '" + t.text + "')");
       }

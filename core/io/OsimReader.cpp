@@ -240,9 +240,9 @@ class Reader {
     const std::vector<double> s = doc_.child_numbers(n, "scale_factors", 0);
     if (s.empty()) return Eigen::Vector3d::Ones();
     if (s.size() != 3) {
-      doc_.fail(n.child("scale_factors"),
-                "mesh " + file + ": <scale_factors> needs three numbers, not " +
-                    std::to_string(s.size()));
+      doc_.fail(n.child("scale_factors"), "mesh " + file +
+                                              ": <scale_factors> needs three numbers, not " +
+                                              std::to_string(s.size()));
     }
     for (double v : s) {
       if (v == 0.0) {

@@ -157,13 +157,22 @@ class OsimWriter {
     pugi::xml_node objects;
     for (const WrapObject& wrap : model_.wrap_objects) {
       if (wrap.segment != segment) continue;
-      if (!objects) objects = named_child(frame, "WrapObjectSet", "wrapobjectset").append_child("objects");
+      if (!objects)
+        objects = named_child(frame, "WrapObjectSet", "wrapobjectset").append_child("objects");
       const char* type = "WrapSphere";
       switch (wrap.shape) {
-        case WrapShape::Sphere: type = "WrapSphere"; break;
-        case WrapShape::Cylinder: type = "WrapCylinder"; break;
-        case WrapShape::Ellipsoid: type = "WrapEllipsoid"; break;
-        case WrapShape::Torus: type = "WrapTorus"; break;
+        case WrapShape::Sphere:
+          type = "WrapSphere";
+          break;
+        case WrapShape::Cylinder:
+          type = "WrapCylinder";
+          break;
+        case WrapShape::Ellipsoid:
+          type = "WrapEllipsoid";
+          break;
+        case WrapShape::Torus:
+          type = "WrapTorus";
+          break;
       }
       pugi::xml_node node = named_child(objects, type, wrap.name);
       add_text(node, "active", wrap.active ? "true" : "false");
@@ -304,7 +313,8 @@ class OsimWriter {
     if (offset != Eigen::Vector3d::Zero()) {
       const std::string frame = name + "_parent_offset";
       add_text(node, "socket_parent_frame", frame);
-      pugi::xml_node offset_frame = named_child(node.append_child("frames"), "PhysicalOffsetFrame", frame);
+      pugi::xml_node offset_frame =
+          named_child(node.append_child("frames"), "PhysicalOffsetFrame", frame);
       add_text(offset_frame, "socket_parent", parent);
       add_text(offset_frame, "translation", vector_text(offset));
       add_text(offset_frame, "orientation", "0 0 0");

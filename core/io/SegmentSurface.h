@@ -29,9 +29,10 @@ std::string find_simm_bone_file(const std::vector<std::string>& folders,
                                 const std::string& bone_file);
 
 // The meshes of `segment`'s bones (index into model.segments), in its order, a made
-// bone (Model::made_bones) taken from the model, each scaled by its Segment::bone_scales; empty when the segment has none. Throws std::invalid_argument for a bad segment
-// index, std::runtime_error naming the file and the folders when a bone file is
-// not found, and ParseError when one cannot be read.
+// bone (Model::made_bones) taken from the model, each scaled by its Segment::bone_scales; empty
+// when the segment has none. Throws std::invalid_argument for a bad segment index,
+// std::runtime_error naming the file and the folders when a bone file is not found, and ParseError
+// when one cannot be read.
 std::vector<BoneMesh> read_segment_bones(const Model& model, int segment,
                                          const std::vector<std::string>& folders);
 

@@ -129,7 +129,9 @@ class Comparer {
     }
     if (x.shape == y.shape) {
       switch (x.shape) {
-        case WrapShape::Sphere: number(where + " radius", x.radius, y.radius); break;
+        case WrapShape::Sphere:
+          number(where + " radius", x.radius, y.radius);
+          break;
         case WrapShape::Cylinder:
           number(where + " radius", x.radius, y.radius);
           number(where + " length", x.length, y.length);

@@ -31,9 +31,13 @@ namespace {
 namespace fs = std::filesystem;
 
 const double kPi = 3.14159265358979323846;
-double degrees(double d) { return d * kPi / 180.0; }
+double degrees(double d) {
+  return d * kPi / 180.0;
+}
 
-std::string fixture_joint_file() { return test::fixture_dir() + "/wraps/wraps.jnt"; }
+std::string fixture_joint_file() {
+  return test::fixture_dir() + "/wraps/wraps.jnt";
+}
 
 const WrapObject& object(const Model& model, const std::string& name) {
   const int index = model.find_wrap_object(name);
@@ -149,10 +153,10 @@ TEST_F(WrapFiles, SimmJointFileReadsEveryShapeWithItsSizesAndPlace) {
 TEST_F(WrapFiles, EveryQuadrantSpellingReadsAsItsAxisAndSign) {
   const Model m = load_model(fixture_joint_file()).model;
   const std::map<std::string, WrapQuadrant> expected = {
-      {"q_none", {0, 0}},     {"q_all", {0, 0}},    {"q_default", {0, 0}}, {"head", {0, 0}},
-      {"q_x", {0, 1}},        {"q_plus_x", {0, 1}}, {"q_X", {0, 1}},       {"q_minus_X", {0, -1}},
-      {"condyles", {0, -1}},  {"q_y", {1, 1}},      {"trochanter", {1, 1}}, {"q_minus_y", {1, -1}},
-      {"q_minus_Y", {1, -1}}, {"q_z", {2, 1}},      {"q_Z", {2, 1}},       {"q_minus_Z", {2, -1}},
+      {"q_none", {0, 0}},      {"q_all", {0, 0}},    {"q_default", {0, 0}},  {"head", {0, 0}},
+      {"q_x", {0, 1}},         {"q_plus_x", {0, 1}}, {"q_X", {0, 1}},        {"q_minus_X", {0, -1}},
+      {"condyles", {0, -1}},   {"q_y", {1, 1}},      {"trochanter", {1, 1}}, {"q_minus_y", {1, -1}},
+      {"q_minus_Y", {1, -1}},  {"q_z", {2, 1}},      {"q_Z", {2, 1}},        {"q_minus_Z", {2, -1}},
       {"tendon_ring", {2, -1}}};
   EXPECT_EQ(expected.size(), m.wrap_objects.size());
   for (const auto& [name, quadrant] : expected) {
@@ -167,11 +171,10 @@ TEST_F(WrapFiles, EveryQuadrantSpellingReadsAsItsAxisAndSign) {
 TEST_F(WrapFiles, SpaceFixedAndAxisAngleRotationsBecomeTheSameBodyFixedRotation) {
   const Model m = load_model(fixture_joint_file()).model;
   // xyz_space_rotation 30 40 50: about the fixed x, then y, then z.
-  const Eigen::Matrix3d space =
-      (Eigen::AngleAxisd(degrees(50), Eigen::Vector3d::UnitZ()) *
-       Eigen::AngleAxisd(degrees(40), Eigen::Vector3d::UnitY()) *
-       Eigen::AngleAxisd(degrees(30), Eigen::Vector3d::UnitX()))
-          .toRotationMatrix();
+  const Eigen::Matrix3d space = (Eigen::AngleAxisd(degrees(50), Eigen::Vector3d::UnitZ()) *
+                                 Eigen::AngleAxisd(degrees(40), Eigen::Vector3d::UnitY()) *
+                                 Eigen::AngleAxisd(degrees(30), Eigen::Vector3d::UnitX()))
+                                    .toRotationMatrix();
   EXPECT_LT((body_xyz(object(m, "q_none").xyz_body_rotation) - space).norm(), 1e-15);
   // Not the same as the body-fixed angles 30 40 50.
   EXPECT_GT((body_xyz(Eigen::Vector3d(degrees(30), degrees(40), degrees(50))) - space).norm(), 0.1);
@@ -199,12 +202,14 @@ TEST_F(WrapFiles, MuscleWrapsKeepTheirOrderMethodAndRange) {
   ASSERT_EQ(hamstring.size(), 3u);
   EXPECT_EQ(hamstring[0], (MuscleWrap{m.find_wrap_object("head"), WrapMethod::Axial, -1, -1}));
   // No method named: the object's wrapmethod (midpoint).
-  EXPECT_EQ(hamstring[1], (MuscleWrap{m.find_wrap_object("trochanter"), WrapMethod::Midpoint, 1, 2}));
+  EXPECT_EQ(hamstring[1],
+            (MuscleWrap{m.find_wrap_object("trochanter"), WrapMethod::Midpoint, 1, 2}));
   EXPECT_EQ(hamstring[2], (MuscleWrap{condyles, WrapMethod::Hybrid, 2, -1}));
 
   const std::vector<MuscleWrap> gastroc = wraps_of("gastroc");
   ASSERT_EQ(gastroc.size(), 1u);
-  EXPECT_EQ(gastroc[0], (MuscleWrap{m.find_wrap_object("tendon_ring"), WrapMethod::Midpoint, -1, 3}));
+  EXPECT_EQ(gastroc[0],
+            (MuscleWrap{m.find_wrap_object("tendon_ring"), WrapMethod::Midpoint, -1, 3}));
 }
 
 // ---- SIMM to SIMM ---------------------------------------------------------------------
@@ -387,7 +392,8 @@ void check_opensim_round_trips(const std::string& name, std::size_t objects, std
     const int k = back.find_segment(a.name);
     ASSERT_GE(k, 0) << a.name;
     for (std::size_t b = 0; b < a.bone_files.size(); ++b) {
-      EXPECT_EQ(a.bone_scale(b), back.segments[k].bone_scale(b)) << a.name << " " << a.bone_files[b];
+      EXPECT_EQ(a.bone_scale(b), back.segments[k].bone_scale(b))
+          << a.name << " " << a.bone_files[b];
     }
   }
 }
@@ -427,9 +433,8 @@ TEST_F(WrapFiles, ASimmSegmentsScaleScalesItsBonesWhereverTheyAreRead) {
   EXPECT_EQ(m.segments[m.find_segment("tibia")].bone_scale(0), Eigen::Vector3d::Ones());
 
   const BoneMesh file = read_bone_file(test::fixture_dir() + "/wraps/bones/block.asc");
-  const std::vector<BoneMesh> read =
-      read_segment_bones(m, m.find_segment("femur"),
-                         bone_folders(test::fixture_dir() + "/wraps", m.bone_path));
+  const std::vector<BoneMesh> read = read_segment_bones(
+      m, m.find_segment("femur"), bone_folders(test::fixture_dir() + "/wraps", m.bone_path));
   ASSERT_EQ(read.size(), 1u);
   ASSERT_EQ(read[0].vertices.size(), file.vertices.size());
   for (std::size_t v = 0; v < file.vertices.size(); ++v) {
