@@ -25,8 +25,10 @@ list(SORT headers)
 list(LENGTH headers count)
 message("${count} installed headers")
 foreach(header IN LISTS headers)
-  if(NOT header MATCHES "^reconsim/(sdk|model|io|surgery|plot|render|geometry|script)/[A-Za-z0-9_]+\\.h$")
-    message(FATAL_ERROR "installed outside reconsim/<part>/Name.h: include/${header}")
+  # A part's own subfolder (core/model/muscles, core/model/wrap) keeps its name.
+  if(NOT header MATCHES
+     "^reconsim/(sdk|model|io|surgery|plot|render|geometry|script)/([a-z_]+/)?[A-Za-z0-9_]+\\.h$")
+    message(FATAL_ERROR "installed outside reconsim/<part>/[folder/]Name.h: include/${header}")
   endif()
 endforeach()
 # The Lua bindings and pugixml's readers are not a plugin's business.
