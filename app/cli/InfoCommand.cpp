@@ -9,7 +9,8 @@ namespace reconsim {
 
 void add_info_command(CLI::App& app, int& status) {
   auto* command = app.add_subcommand(
-      "info", "Describe a model: segments, coordinates, joints, functions, muscles, groups");
+      "info",
+      "Describe a model: segments, coordinates, joints, functions, muscles, wrap objects, groups");
   auto model = std::make_shared<ModelOptions>();
   auto json = std::make_shared<bool>(false);
   ModelOptionsHelp help;

@@ -1,10 +1,12 @@
 #include "cli/ModelJson.h"
 
 #include <iomanip>
+#include <sstream>
 
 #include "cli/ModelArguments.h"
 #include "reconsim/io/JointFileReader.h"
 #include "reconsim/model/Units.h"
+#include "reconsim/model/muscles/MuscleModel.h"
 
 namespace reconsim {
 
@@ -39,6 +41,30 @@ Json muscle_parameters(const Model& model, int m) {
   put("pennation_angle_deg", MuscleParameter::PennationAngle, radians_to_degrees(1.0));
   put("activation", MuscleParameter::Activation, 1.0);
   put("max_contraction_velocity", MuscleParameter::MaxContractionVelocity, 1.0);
+  return json;
+}
+
+// A wrap object as `info --json` gives it: lengths in metres, angles in degrees.
+Json wrap_object_json(const Model& model, const WrapObject& w) {
+  Json json{{"name", w.name},
+            {"shape", to_string(w.shape)},
+            {"segment", model.segments[w.segment].name},
+            {"translation", {w.translation.x(), w.translation.y(), w.translation.z()}},
+            {"xyz_body_rotation_deg",
+             {radians_to_degrees(w.xyz_body_rotation.x()), radians_to_degrees(w.xyz_body_rotation.y()),
+              radians_to_degrees(w.xyz_body_rotation.z())}},
+            {"quadrant", to_string(w.quadrant)},
+            {"active", w.active}};
+  switch (w.shape) {
+    case WrapShape::Sphere: json["radius"] = w.radius; break;
+    case WrapShape::Cylinder: json["radius"] = w.radius, json["length"] = w.length; break;
+    case WrapShape::Ellipsoid:
+      json["dimensions"] = {w.dimensions.x(), w.dimensions.y(), w.dimensions.z()};
+      break;
+    case WrapShape::Torus:
+      json["inner_radius"] = w.inner_radius, json["outer_radius"] = w.outer_radius;
+      break;
+  }
   return json;
 }
 
@@ -110,8 +136,17 @@ Json model_to_json(const LoadedModel& loaded) {
     const Json parameters = muscle_parameters(model, m);
     for (const auto& item : parameters.items()) entry[item.key()] = item.value();
     entry["points"] = points;
+    if (muscle.model) entry["model"] = muscle.model->kind();
+    entry["wraps"] = Json::array();
+    for (const MuscleWrap& w : muscle.wraps) {
+      entry["wraps"].push_back({{"object", model.wrap_objects[w.object].name},
+                                {"method", to_string(w.method)},
+                                {"range", {w.first, w.last}}});
+    }
     json["muscles"].push_back(entry);
   }
+  json["wrap_objects"] = Json::array();
+  for (const WrapObject& w : model.wrap_objects) json["wrap_objects"].push_back(wrap_object_json(model, w));
   json["groups"] = Json::array();
   for (const MuscleGroup& g : model.groups) {
     Json members = Json::array();
@@ -121,6 +156,27 @@ Json model_to_json(const LoadedModel& loaded) {
   json["warnings"] = loaded.warnings;
   return json;
 }
+
+namespace {
+
+// A wrap object's sizes as its shape has them, metres.
+std::string wrap_sizes(const WrapObject& w) {
+  std::ostringstream out;
+  switch (w.shape) {
+    case WrapShape::Sphere: out << "radius " << w.radius; break;
+    case WrapShape::Cylinder: out << "radius " << w.radius << ", length " << w.length; break;
+    case WrapShape::Ellipsoid:
+      out << "dimensions " << w.dimensions.x() << " " << w.dimensions.y() << " "
+          << w.dimensions.z();
+      break;
+    case WrapShape::Torus:
+      out << "inner radius " << w.inner_radius << ", outer radius " << w.outer_radius;
+      break;
+  }
+  return out.str();
+}
+
+}  // namespace
 
 void print_model_summary(const LoadedModel& loaded, std::ostream& out) {
   const Model& model = loaded.model;
@@ -162,6 +218,22 @@ void print_model_summary(const LoadedModel& loaded, std::ostream& out) {
         << radians_to_degrees(model.parameter(m, MuscleParameter::PennationAngle)) << " ";
     for (const std::string& g : model.muscles[m].groups) out << " " << g;
     out << "\n";
+  }
+  out << "\nWrap objects (" << model.wrap_objects.size() << "):\n";
+  for (const WrapObject& w : model.wrap_objects) {
+    out << "  " << std::left << std::setw(16) << w.name << std::right << " " << to_string(w.shape)
+        << " on " << model.segments[w.segment].name << ", " << wrap_sizes(w) << " m, quadrant "
+        << to_string(w.quadrant) << (w.active ? "" : ", inactive") << "; wrapped by";
+    int users = 0;
+    for (const Muscle& muscle : model.muscles) {
+      for (const MuscleWrap& mw : muscle.wraps) {
+        if (&model.wrap_objects[mw.object] == &w) {
+          out << " " << muscle.name;
+          ++users;
+        }
+      }
+    }
+    out << (users ? "\n" : " none\n");
   }
   out << "\nGroups (" << model.groups.size() << "):\n";
   for (const MuscleGroup& g : model.groups) {

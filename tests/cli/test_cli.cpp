@@ -91,6 +91,39 @@ TEST_F(Cli, InfoJsonOnTheDefaultModelReportsTheWholeModel) {
   EXPECT_EQ(sol["groups"], nlohmann::json::array({"ankle_pf"}));
 }
 
+// A model's wrap objects and each muscle's wraps, in text and JSON.
+TEST_F(Cli, InfoListsWrapObjectsAndMuscleWraps) {
+  // The joint file names its muscle file.
+  const std::string files = "'" + test::fixture_dir() + "/wraps/wraps.jnt'";
+  const CommandResult text = run("info " + files);
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("Wrap objects (17):"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("cylinder on femur, radius 0.025, length 0.08 m, quadrant -x; "
+                          "wrapped by vasti"),
+            std::string::npos)
+      << text.out;
+  const CommandResult r = run("info --json " + files);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  ASSERT_EQ(json["wrap_objects"].size(), 17u);
+  nlohmann::json condyles;
+  for (const auto& w : json["wrap_objects"]) {
+    if (w["name"] == "condyles") condyles = w;
+  }
+  ASSERT_FALSE(condyles.is_null());
+  EXPECT_EQ(condyles["shape"], "cylinder");
+  EXPECT_EQ(condyles["segment"], "femur");
+  EXPECT_DOUBLE_EQ(condyles["radius"].get<double>(), 0.025);
+  EXPECT_DOUBLE_EQ(condyles["length"].get<double>(), 0.08);
+  EXPECT_DOUBLE_EQ(condyles["xyz_body_rotation_deg"][1].get<double>(), 90.0);
+  EXPECT_EQ(condyles["quadrant"], "-x");
+  const auto& vasti = json["muscles"][0];
+  ASSERT_EQ(vasti["name"], "vasti");
+  ASSERT_EQ(vasti["wraps"].size(), 1u);
+  EXPECT_EQ(vasti["wraps"][0]["object"], "condyles");
+  EXPECT_EQ(vasti["wraps"][0]["range"], nlohmann::json::array({-1, -1}));
+}
+
 TEST_F(Cli, InfoPrintsText) {
   const CommandResult r = run("info");
   ASSERT_EQ(r.status, 0) << r.err;
