@@ -189,6 +189,22 @@ inline std::vector<std::string> string_list(lua_State* L, int index, const char*
   return items;
 }
 
+// A table of 3 numbers {x, y, z} at `index`, or a Lua error naming `what`.
+inline Eigen::Vector3d vector3(lua_State* L, int index, const char* what) {
+  index = lua_absindex(L, index);
+  if (!lua_istable(L, index) || luaL_len(L, index) != 3) {
+    luaL_error(L, "%s must be a table of 3 numbers {x, y, z}", what);
+  }
+  Eigen::Vector3d v;
+  for (int i = 0; i < 3; ++i) {
+    lua_geti(L, index, i + 1);
+    if (!lua_isnumber(L, -1)) luaL_error(L, "%s must be a table of 3 numbers {x, y, z}", what);
+    v[i] = lua_tonumber(L, -1);
+    lua_pop(L, 1);
+  }
+  return v;
+}
+
 // The functions each file registers (LuaApi.cpp builds the tables).
 int write_csv(lua_State* L);
 int write_json(lua_State* L);

@@ -16,21 +16,6 @@ namespace reconsim::lua {
 
 // ---- surgery: each edit is an operation of the session -----------------------
 
-static Eigen::Vector3d vector3(lua_State* L, int index, const char* what) {
-  index = lua_absindex(L, index);
-  if (!lua_istable(L, index) || luaL_len(L, index) != 3) {
-    luaL_error(L, "%s must be a table of 3 numbers {x, y, z}", what);
-  }
-  Eigen::Vector3d v;
-  for (int i = 0; i < 3; ++i) {
-    lua_geti(L, index, i + 1);
-    if (!lua_isnumber(L, -1)) luaL_error(L, "%s must be a table of 3 numbers {x, y, z}", what);
-    v[i] = lua_tonumber(L, -1);
-    lua_pop(L, 1);
-  }
-  return v;
-}
-
 // A 1-based point or knot index from Lua, 0-based for C++.
 static int index_argument(lua_State* L, int arg) {
   return static_cast<int>(luaL_checkinteger(L, arg)) - 1;

@@ -31,22 +31,6 @@ void set_number(lua_State* L, const char* key, double value) {
   lua_setfield(L, -2, key);
 }
 
-// A table of 3 numbers at `index`, or a Lua error naming `what`.
-Eigen::Vector3d vector_argument(lua_State* L, int index, const char* what) {
-  index = lua_absindex(L, index);
-  if (!lua_istable(L, index) || luaL_len(L, index) != 3) {
-    luaL_error(L, "%s must be a table of 3 numbers {x, y, z}", what);
-  }
-  Eigen::Vector3d v;
-  for (int i = 0; i < 3; ++i) {
-    lua_geti(L, index, i + 1);
-    if (!lua_isnumber(L, -1)) luaL_error(L, "%s must be a table of 3 numbers {x, y, z}", what);
-    v[i] = lua_tonumber(L, -1);
-    lua_pop(L, 1);
-  }
-  return v;
-}
-
 // table[key] as a number, nothing when absent, a Lua error for another type.
 std::optional<double> optional_number(lua_State* L, int table, const char* key,
                                       const char* function) {
@@ -64,7 +48,7 @@ std::optional<double> optional_number(lua_State* L, int table, const char* key,
 
 std::optional<Eigen::Vector3d> optional_vector(lua_State* L, int table, const char* key) {
   std::optional<Eigen::Vector3d> value;
-  if (lua_getfield(L, table, key) != LUA_TNIL) value = vector_argument(L, -1, key);
+  if (lua_getfield(L, table, key) != LUA_TNIL) value = vector3(L, -1, key);
   lua_pop(L, 1);
   return value;
 }
